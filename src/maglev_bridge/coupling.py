@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit
 from tqdm import tqdm
 
+from . import timestep
 from .control import Controller
 from .modal import line_shape, loaded_line, shape_table
 from .newmark import Newmark, correct, predict
@@ -157,9 +158,12 @@ def _advance(
     gap_hi,
     state,
     hist,
+    stride,
 ):
     """Steps n0..n1-1 of the coupled loop (see the module docstring), in place on ``state``
-    (q, qd, qdd, u, ud, udd, f, f_prev, gap, acc, obs, integral) and ``hist``.
+    (q, qd, qdd, u, ud, udd, f, f_prev, gap, acc, obs, integral) and ``hist`` (every
+    ``stride``-th step, column n // stride). ``rows``, ``weights``, ``active`` and ``irr`` hold
+    the chunk's steps only (row n - n0).
     Returns (status, step, max |df|): status 0 ok, 1 no convergence, 2 gap out of range."""
     q, qd, qdd, u, ud, udd, f, f_prev, gap, acc, obs, integral = state
     inv_d, c_d = np.diag(inv_q).copy(), np.diag(C_q).copy()  # the proportional case
@@ -183,14 +187,15 @@ def _advance(
     am_f = np.empty(n_pts)
     on = np.empty(n_pts, dtype=np.int64)
     for n in range(n0, n1):
-        irr_n = irr[n if irr.shape[0] > 1 else 0]  # guideway profile at the magnets (or zeros)
+        r = n - n0
+        irr_n = irr[r if irr.shape[0] > 1 else 0]  # guideway profile at the magnets (or zeros)
         n_on = 0
         for j in range(n_pts):  # magnet-averaged shapes at the magnets' positions
-            if not active[n, j]:  # off the structure: a zero row, skipped in every sum
+            if not active[r, j]:  # off the structure: a zero row, skipped in every sum
                 continue
             on[n_on] = j
             n_on += 1
-            k, w = rows[n, j], weights[n, j]
+            k, w = rows[r, j], weights[r, j]
             for m in range(n_q):
                 P[j, m] = table[k, m] * (1.0 - w) + table[k + 1, m] * w
         # force-free part of the step: Newmark predictors and accelerations without f
@@ -229,7 +234,7 @@ def _advance(
             for j in range(n_pts):
                 mod, p = j // 4, j % 4
                 wr = 0.0
-                if active[n, j]:
+                if active[r, j]:
                     for m in range(n_q):
                         wr += P[j, m] * tmp[m]
                 w_rail[j] = wr
@@ -261,10 +266,12 @@ def _advance(
         obs[0] = obs_c + Q_obs[0, 0] * c + Q_obs[0, 1] * a_meas
         obs[1] = obs_v + Q_obs[1, 0] * c + Q_obs[1, 1] * a_meas
         gap[:], acc[:], integral[:] = c, a_meas, s
-        h_q[:, n], h_qdd[:, n] = q, qdd
-        h_f[:, n], h_gap[:, n], h_i[:, n] = f, c, cur
-        h_body[:, n], h_frame[:, n] = udd[:, 0], udd[:, 1]
-        h_it[n] = it
+        if n % stride == 0:
+            h = n // stride
+            h_q[:, h], h_qdd[:, h] = q, qdd
+            h_f[:, h], h_gap[:, h], h_i[:, h] = f, c, cur
+            h_body[:, h], h_frame[:, h] = udd[:, 0], udd[:, 1]
+            h_it[h] = it
     return 0, n1, 0.0
 
 
@@ -281,19 +288,28 @@ def simulate(
     ``irregularity``: (x, r) table of the magnet-averaged guideway profile [m], upward positive,
     added to every gap (c = c0 + w + r - z_magnet)."""
     dt, beta, gamma = sim["dt"], sim["newmark"]["beta"], sim["newmark"]["gamma"]
-    t_cross = (sim["approach"] + track.span + train.length) / speed
-    n_steps = int(np.ceil((t_cross + sim["free_vibration"]) / dt))
-    t = np.arange(n_steps + 1) * dt
-    nose = -sim["approach"] + speed * t
+    stride = int(sim.get("output_stride", 1))
+    n_steps = timestep.n_steps(track.span, train.length, speed, sim)
+    t_all = np.arange(n_steps + 1) * dt
+    nose_all = -sim["approach"] + speed * t_all
     n_q, n_mod, n_pts = len(track.omega), train.n_modules, train.n_points
     bridge = Newmark(np.eye(n_q), track.damping, np.diag(track.omega**2), dt, beta, gamma)
     vehicle = Newmark(train.M, train.C, train.K, dt, beta, gamma)
     P_obs, Q_obs = ctrl.observer_step(dt)
-    positions = train.point_x(0.0)[None, :] + nose[:, None]
-    rows, weights = track.lookup(positions)  # hoisted
     nonzero = np.abs(track.table).max(axis=1) > 0
-    active = nonzero[rows] | nonzero[np.minimum(rows + 1, len(track.table) - 1)]
-    irr = np.zeros((1, n_pts)) if irregularity is None else np.interp(positions, *irregularity)
+    offsets = train.point_x(0.0)[None, :]
+
+    def chunk_tables(n0: int, n1: int):
+        """Table rows, weights, active mask and profile of steps n0..n1-1 (built per chunk,
+        so the memory of a run is its stored histories)."""
+        positions = offsets + nose_all[n0:n1, None]
+        rows, weights = track.lookup(positions)
+        active = nonzero[rows] | nonzero[np.minimum(rows + 1, len(track.table) - 1)]
+        irr = np.zeros((1, n_pts)) if irregularity is None else np.interp(positions, *irregularity)
+        return rows, weights, active, irr
+
+    n_out = n_steps // stride + 1
+    t, nose = t_all[::stride][:n_out], nose_all[::stride][:n_out]
 
     f0 = train.static_force
     state = (
@@ -312,16 +328,10 @@ def simulate(
     )
     names = ("q", "qdd", "force", "gap", "current", "body_acc", "frame_acc")
     sizes = (n_q, n_q, n_pts, n_pts, n_pts, n_mod, n_mod)
-    hist = tuple(np.zeros((k, n_steps + 1)) for k in sizes) + (
-        np.zeros(n_steps + 1, dtype=np.int64),
-    )
+    hist = tuple(np.zeros((k, n_out)) for k in sizes) + (np.zeros(n_out, dtype=np.int64),)
     hist[2][:, 0], hist[3][:, 0], hist[4][:, 0] = f0, ctrl.c0, ctrl.i0
     ctrl_args = np.array([ctrl.i0, ctrl.kp, ctrl.kv, ctrl.ka, ctrl.ki, ctrl.k_m, ctrl.c0])
     args = (
-        rows,
-        weights,
-        active,
-        irr,
         np.ascontiguousarray(track.table),
         dt,
         beta,
@@ -345,6 +355,7 @@ def simulate(
         sim["gap_limits"][1],
         state,
         hist,
+        stride,
     )
     chunk = max(1, n_steps // 40)
     with tqdm(
@@ -352,24 +363,28 @@ def simulate(
     ) as bar:
         for n0 in range(1, n_steps + 1, chunk):
             n1 = min(n0 + chunk, n_steps + 1)
-            status, n, err = _advance(n0, n1, *args)
+            status, n, err = _advance(n0, n1, *chunk_tables(n0, n1), *args)
             if status == 1:
                 raise SimulationError(
                     f"case {name}: force iteration did not converge in {sim['max_iterations']} "
-                    f"iterations at t = {t[n]:.4f} s (max |df| = {err:.3g} N)"
+                    f"iterations at t = {t_all[n]:.4f} s (max |df| = {err:.3g} N)"
                 )
             if status == 2:
                 g = state[8]
                 raise SimulationError(
                     f"case {name}: gap left [{sim['gap_limits'][0] * 1e3:.1f}, "
-                    f"{sim['gap_limits'][1] * 1e3:.1f}] mm near t = {t[n]:.4f} s "
+                    f"{sim['gap_limits'][1] * 1e3:.1f}] mm near t = {t_all[n]:.4f} s "
                     f"(last accepted gaps {g.min() * 1e3:.3f}-{g.max() * 1e3:.3f} mm): "
                     "levitation lost"
                 )
             bar.update(n1 - n0)
             if (n1 - 1) % (10 * chunk) < chunk:
                 log.info(
-                    "%s: t = %.2f / %.2f s, nose at %.1f m", name, t[n1 - 1], t[-1], nose[n1 - 1]
+                    "%s: t = %.2f / %.2f s, nose at %.1f m",
+                    name,
+                    t_all[n1 - 1],
+                    t_all[-1],
+                    nose_all[n1 - 1],
                 )
     out = {
         "t": t,

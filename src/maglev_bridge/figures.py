@@ -458,10 +458,9 @@ def uq_forest(
 ) -> None:
     """Forest plot: every numeric reported value, ours / paper for the default and identified
     sets and the 5-95 % band over the unknowns (results/uq/bands.csv)."""
-    import pandas as pd
 
-    table = pd.read_csv(comparison).set_index("id")
-    band = pd.read_csv(bands).set_index("id")
+    table = io.load_table(comparison).set_index("id")
+    band = io.load_table(bands).set_index("id")
     facts = io.reported_rows(reported)
     rows = []
     for row_id, fact in facts.items():

@@ -1,14 +1,58 @@
 """The only module that reads and writes result files (npz arrays, json scalars, csv tables,
-figures). Metadata travels inside an npz as a JSON string under the key ``meta``."""
+figures). Metadata travels inside an npz as a JSON string under the key ``meta``, with the
+file format version ``FORMAT``.
+
+A result file that is missing, truncated, corrupt or of another format version is reported as
+``InputFileError`` naming its path and the rule that makes it (``PRODUCERS``), never as a bare
+zip or JSON traceback.
+"""
 
 from __future__ import annotations
 
 import json
+import re
+import zipfile
+import zlib
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+FORMAT = 2  # version of the npz layout (2: canonical modes, decimated histories)
+PRODUCERS = {  # result path pattern -> the rule that writes it
+    r"results/modal/[^/]+\.npz$": "modal",
+    r"results/sim/[^/]+\.npz$": "simulate",
+    r"results/metrics/modal\.json$": "modal_summary",
+    r"results/metrics/local_modes\.json$": "local_study",
+    r"results/metrics/[^/]+\.json$": "metrics",
+    r"results/identification/[^/]+$": "identify",
+    r"results/uq/batches/[^/]+$": "uq_batch",
+    r"results/uq/[^/]+$": "uq",
+}
+
+
+class InputFileError(OSError):
+    """A result file is missing, unreadable or of another format version."""
+
+
+def producer(path: Path | str) -> str:
+    """The rule that writes ``path`` (by its place under results/), or "" if none is known."""
+    text = Path(path).as_posix()
+    return next((rule for pat, rule in PRODUCERS.items() if re.search(pat, text)), "")
+
+
+def _input_error(path: Path | str, what: str) -> InputFileError:
+    rule = producer(path)
+    fix = (
+        f"it is made by rule `{rule}`: delete it and rerun snakemake (or `snakemake "
+        f"--forcerun {rule}`)"
+        if rule
+        else "rerun the step that makes it"
+    )
+    return InputFileError(f"{path}: {what}; {fix}")
 
 
 def _ready(path: Path | str) -> Path:
@@ -42,15 +86,25 @@ def save_npz(
     (response histories: 7 significant digits), ``compress=False`` skips zlib (float noise
     does not compress and costs seconds)."""
     payload = {k: np.asarray(v, np.float32 if k in single else None) for k, v in arrays.items()}
-    payload["meta"] = np.array(json.dumps(_jsonable(meta or {})))
+    payload["meta"] = np.array(json.dumps(_jsonable({"format": FORMAT} | (meta or {}))))
     (np.savez_compressed if compress else np.savez)(_ready(path), **payload)
 
 
 def load_npz(path: Path | str) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
-    """Arrays and metadata written by ``save_npz``."""
-    with np.load(path, allow_pickle=False) as f:
-        arrays = {k: f[k] for k in f.files if k != "meta"}
-        meta = json.loads(str(f["meta"])) if "meta" in f.files else {}
+    """Arrays and metadata written by ``save_npz``; ``InputFileError`` if the file is missing,
+    truncated or corrupt, or of another format version."""
+    if not Path(path).is_file():
+        raise _input_error(path, "missing")
+    try:
+        with np.load(path, allow_pickle=False) as f:
+            arrays = {k: f[k] for k in f.files if k != "meta"}
+            meta = json.loads(str(f["meta"])) if "meta" in f.files else {}
+    except (zipfile.BadZipFile, zlib.error, EOFError, ValueError, OSError, KeyError) as e:
+        raise _input_error(path, f"truncated or not a valid npz file ({type(e).__name__})") from e
+    if meta.get("format") != FORMAT:
+        raise _input_error(
+            path, f"written in format {meta.get('format', 1)}, this code reads format {FORMAT}"
+        )
     return arrays, meta
 
 
@@ -59,7 +113,13 @@ def save_json(path: Path | str, obj: Any) -> None:
 
 
 def load_json(path: Path | str) -> Any:
-    return json.loads(Path(path).read_text())
+    """A JSON result; ``InputFileError`` if it is missing or truncated."""
+    try:
+        return json.loads(Path(path).read_text())
+    except FileNotFoundError as e:
+        raise _input_error(path, "missing") from e
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise _input_error(path, f"truncated or not valid JSON ({e})") from e
 
 
 def save_table(path: Path | str, table: pd.DataFrame) -> None:
@@ -67,7 +127,15 @@ def save_table(path: Path | str, table: pd.DataFrame) -> None:
 
 
 def load_table(path: Path | str) -> pd.DataFrame:
-    return pd.read_csv(path)
+    """A CSV result; ``InputFileError`` if it is missing, empty or malformed."""
+    import pandas as pd
+
+    try:
+        return pd.read_csv(path)
+    except FileNotFoundError as e:
+        raise _input_error(path, "missing") from e
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as e:
+        raise _input_error(path, f"truncated or not a valid table ({e})") from e
 
 
 def save_figure(fig: Any, paths: list[Path | str]) -> None:

@@ -1,10 +1,19 @@
 """Modal extraction of the track-bridge FE model and classification of its modes.
 
 K phi = omega^2 M phi is solved for every mode up to ``f_max`` with ARPACK in shift-invert
-mode (scipy ``eigsh``, sigma just below zero); modes are mass-normalised (phi^T M phi = 1,
-eq. 7's convention). A mode is *local* (F-rail) when its kinetic-energy share in the F-rail
-lines exceeds ``local_share`` (the rest of the energy is in the girders and diaphragms), else
-*global* (bridge). The wavelength of a local mode is the one whose sinusoid best fits the rail's
+mode (scipy ``eigsh``, sigma just below zero) from a fixed start vector; modes are
+mass-normalised (phi^T M phi = 1, eq. 7's convention). Before the solve, the inertia of
+K - sigma M (Sylvester: the signs of its LDL^T pivots) must show no negative eigenvalue, or the
+model is refused (``ModalError``): a negative stiffness or a mechanism. The basis is made
+canonical, so two extractions give the same bytes: the modes of a degenerate group (relative
+frequency gap below ``DEGENERATE``, the twin end-diaphragm pair) are rotated to the basis
+that diagonalises the mass-weighted position y + x / 10 (each mode on one track or at one end,
+in ascending order of that centroid), and every mode's largest vertical component is positive
+(the lowest DOF among components within 1e-6 of the largest).
+
+A mode is *local* (F-rail) when its kinetic-energy share in the F-rail lines exceeds
+``local_share`` (the rest of the energy is in the girders and diaphragms), else *global*
+(bridge). The wavelength of a local mode is the one whose sinusoid best fits the rail's
 displacement relative to the girder along the rail (least squares over a wavelength grid, both
 tracks together).
 """
@@ -21,6 +30,27 @@ from .fe.assembly import UZ, Mesh, assemble, expand, free_dofs, reduce
 
 RY = 4
 ORDINAL = {1: "1st", 2: "2nd", 3: "3rd"}
+DEGENERATE = 1e-9  # relative gap below which modes form a degenerate group (measured: 4e-16)
+START_SEED = 2019  # seed of the fixed ARPACK start vector
+
+
+class ModalError(ValueError):
+    """The stiffness of a model is not positive definite (negative stiffness, mechanism)."""
+
+
+def _factor(A: sp.spmatrix) -> sla.SuperLU:
+    """LU of a symmetric matrix with symmetric (diagonal) pivoting: U's diagonal holds the
+    pivots of A = L D L^T, whose signs give A's inertia (Sylvester's law)."""
+    options = {"SymmetricMode": True}
+    return sla.splu(A.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0, options=options)
+
+
+def negative_pivots(A: sp.spmatrix) -> int:
+    """Number of negative eigenvalues of the symmetric matrix A (inertia of its LDL^T)."""
+    lu = _factor(A)
+    if not np.array_equal(lu.perm_r, lu.perm_c):
+        raise ModalError("the factorisation pivoted off the diagonal: inertia unknown")
+    return int(np.sum(lu.U.diagonal() <= 0))
 
 
 def solve_modes(
@@ -30,8 +60,21 @@ def solve_modes(
     n = K.shape[0]
     k = min(k_start, n - 2)
     sigma = -((2 * np.pi * 0.1) ** 2)  # below the lowest eigenvalue: K - sigma M is SPD
+    shifted = (K - sigma * M).tocsc()
+    negative = negative_pivots(shifted)
+    if negative:
+        raise ModalError(
+            f"the stiffness matrix is not positive definite: {negative} eigenvalue(s) of "
+            f"K - sigma M at or below zero (sigma = {sigma:.3g} rad^2/s^2); a negative "
+            "stiffness or an unrestrained mechanism"
+        )
+    lu = _factor(shifted)
+    op_inv = sla.LinearOperator(shifted.shape, matvec=lu.solve, dtype=float)
+    v0 = np.random.default_rng(START_SEED).standard_normal(n)
     while True:
-        w2, v = sla.eigsh(K.tocsc(), k=k, M=M.tocsc(), sigma=sigma, which="LM")
+        w2, v = sla.eigsh(K.tocsc(), k=k, M=M.tocsc(), sigma=sigma, which="LM", OPinv=op_inv, v0=v0)
+        if np.any(w2 < 0):
+            raise ModalError(f"negative eigenvalue {w2.min():.4g} rad^2/s^2")
         order = np.argsort(w2)
         w2, v = w2[order], v[:, order]
         freq = np.sqrt(np.clip(w2, 0.0, None)) / (2 * np.pi)
@@ -45,9 +88,32 @@ def solve_modes(
 
 
 def _sign_fix(phi: np.ndarray, uz_dofs: np.ndarray) -> np.ndarray:
-    """Make the largest vertical component of every mode positive (deterministic output)."""
-    peak = uz_dofs[np.argmax(np.abs(phi[uz_dofs]), axis=0)]
+    """Make the largest vertical component of every mode positive; among components within
+    1e-6 of the largest (a symmetric mode's twin peaks), the lowest DOF decides."""
+    a = np.abs(phi[uz_dofs])
+    peak = uz_dofs[np.argmax(a >= (1 - 1e-6) * a.max(axis=0), axis=0)]
     return phi * np.sign(phi[peak, np.arange(phi.shape[1])])
+
+
+def degenerate_groups(freq: np.ndarray, gap: float = DEGENERATE) -> list[np.ndarray]:
+    """Runs of consecutive modes whose relative frequency gap is below ``gap`` (size >= 2)."""
+    split = np.flatnonzero(np.diff(freq) > gap * np.maximum(freq[1:], 1e-300)) + 1
+    return [g for g in np.split(np.arange(len(freq)), split) if len(g) > 1]
+
+
+def canonical_rotation(
+    phi: np.ndarray, freq: np.ndarray, M: sp.spmatrix, position: np.ndarray
+) -> np.ndarray:
+    """``phi`` with every degenerate group rotated to the mass-orthonormal basis that
+    diagonalises the mass-weighted ``position`` (per DOF), columns in ascending centroid."""
+    out = phi.copy()
+    for g in degenerate_groups(freq):
+        block = phi[:, g]
+        weighted = M @ (position[:, None] * block)
+        S = block.T @ weighted
+        _, R = np.linalg.eigh(0.5 * (S + S.T))
+        out[:, g] = block @ R
+    return out
 
 
 def energy_share(M: sp.spmatrix, phi: np.ndarray, nodes: np.ndarray) -> np.ndarray:
@@ -126,7 +192,9 @@ def extract(mesh: Mesh, f_max: float, local_share: float) -> dict[str, Any]:
     K, M = assemble(mesh)
     free = free_dofs(mesh)
     freq, v = solve_modes(reduce(K, free), reduce(M, free), f_max)
-    phi = _sign_fix(expand(v, free, mesh.n_dof), 6 * np.arange(len(mesh.nodes)) + UZ)
+    xyz = np.repeat(mesh.nodes, 6, axis=0)
+    phi = canonical_rotation(expand(v, free, mesh.n_dof), freq, M, xyz[:, 1] + xyz[:, 0] / 10)
+    phi = _sign_fix(phi, 6 * np.arange(len(mesh.nodes)) + UZ)
     modal_mass = np.einsum("im,im->m", phi, M @ phi)
 
     girders = [mesh.node_sets[f"girder_{k}"] for k in (0, 1)]

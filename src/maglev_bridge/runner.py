@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-from . import irregularity, modal
+from . import irregularity, modal, timestep
 from .control import build_controller
 from .coupling import SimulationError, modal_track, simulate
 from .stability import poles, state_matrix
@@ -49,6 +49,28 @@ def _profile(sections, seed, train, sim, speed) -> tuple[np.ndarray, np.ndarray]
     return x, r
 
 
+def _guard(name, case, sim, freq, sections, train) -> None:
+    """Refuse a run whose dt cannot resolve its kept modes or its observer, or whose histories
+    exceed ``simulation.memory_limit`` (``timestep``), before any step is taken."""
+    guard = sim["dt_guard"]
+    key = f"cases.{name}.dt" if "dt" in case else "simulation.dt"
+    bounds = [timestep.observer_limit(sections["controller"]["observer"]["omega"], guard)]
+    if len(freq):
+        bounds.append(timestep.mode_limit(float(freq.max()), guard))
+    problems = timestep.check(sim["dt"], key, bounds)
+    if problems:
+        raise timestep.TimeStepError(f"case {name}: " + "; ".join(problems))
+    steps = timestep.n_steps(sections["bridge"]["span"], train.length, case["speed_kmh"] / 3.6, sim)
+    size = timestep.RunSize(steps, sim["output_stride"], len(freq), train.n_points, train.n_modules)
+    if size.bytes > sim["memory_limit"]:
+        raise timestep.TimeStepError(
+            f"case {name}: its histories need {size.bytes / 1e9:.2f} GB ({size.samples:,} "
+            f"samples x {size.channels} channels x 8 B), above simulation.memory_limit = "
+            f"{sim['memory_limit'] / 1e9:g} GB: set cases.{name}.output_stride to "
+            f"{int(np.ceil(size.stride * size.bytes / sim['memory_limit']))} or more"
+        )
+
+
 def run_case(
     basis: dict[str, np.ndarray],
     case: dict[str, Any],
@@ -57,7 +79,7 @@ def run_case(
 ) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     """(histories, meta) of one coupled run; see the module docstring."""
     bridge, track_cfg, em = sections["bridge"], sections["track"], sections["electromagnet"]
-    sim = sections["simulation"] | ({"dt": case["dt"]} if "dt" in case else {})
+    sim = sections["simulation"] | {k: case[k] for k in ("dt", "output_stride") if k in case}
     seed = case.get("irregularity_seed")
     if seed is not None:
         sim = sim | {"approach": sections["irregularity"]["approach"]}
@@ -77,6 +99,7 @@ def run_case(
     line_start = float(basis[f"x_{modal.loaded_line(basis)}"][0])
     if line_start < 0:  # a rail running on over the approach: start as far before its end
         sim = sim | {"approach": sim["approach"] - line_start}
+    _guard(name, case, sim, basis["freq"][modes], sections, train)
     speed = case["speed_kmh"] / 3.6
     frozen_nose = bridge["span"] / 2 + train.length / 2  # train centred on the span
     p = poles(

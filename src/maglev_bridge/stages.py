@@ -70,7 +70,13 @@ def modal_stage(
     log.info(
         "model %s: %s elements (%s), %d nodes", model, counts["total"], counts, len(mesh.nodes)
     )
-    basis = modal.extract(mesh, modal_cfg["f_max"], modal_cfg["local_energy_share"])
+    try:
+        basis = modal.extract(mesh, modal_cfg["f_max"], modal_cfg["local_energy_share"])
+    except modal.ModalError as e:
+        raise modal.ModalError(
+            f"model {model}: {e} (check the stiffnesses of the bridge and track sections and "
+            "the variant's overrides)"
+        ) from e
     seconds = time.perf_counter() - t0
     n_local = int(np.sum(basis["kind"] == "local"))
     log.info(
@@ -89,7 +95,6 @@ def modal_stage(
         "n_free_dofs": int((~mesh.fixed).sum()),
         "f_max": modal_cfg["f_max"],
         "local_energy_share": modal_cfg["local_energy_share"],
-        "seconds": seconds,
         "bridge": bridge,
         "track": track,
     }
@@ -218,7 +223,7 @@ def compare_stage(
             len(other),
         )
     if bands:
-        band = pd.read_csv(bands).set_index("id")
+        band = io.load_table(bands).set_index("id")
         for col in ("p05", "p95", "inside"):
             table[col] = table["id"].map(band[col])
     io.save_table(csv, table)

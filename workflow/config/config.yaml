@@ -95,6 +95,12 @@ simulation:
   max_iterations: 30            # -; assumed: a step that needs more stops the run with an error
   gap_limits: [0.002, 0.016]    # m; assumed: a gap outside this range means lost levitation: stop
   shape_step: 0.01              # m; assumed: tabulation step of the magnet-averaged mode shapes
+  output_stride: 1              # -; assumed: histories stored at every step (metrics and figures exact); raise it for slow runs (README "Time step and memory")
+  memory_limit: 4.0e+9          # bytes; assumed: largest history memory of one run (four runs per SLURM job fit in 24 GB)
+  dt_guard:                     # README "Time step and memory": a dt that breaks one of these is refused, naming simulation.dt
+    period_error: 0.01          # -; assumed: Newmark period elongation (omega dt)^2/12 allowed at the highest kept mode and the observer bandwidth (Hughes 1987, sec. 9.3)
+    samples_per_cutoff: 20      # -; assumed: stored samples per period of the highest low-pass cut-off (a peak is low by at most 1 - cos(pi/20) = 1.2 %)
+    convergence_error: 0.02     # -; assumed: largest Richardson estimate of the dt error of an 80 Hz peak in the convergence study (measured 1.6 % at 1.25e-4 s)
 
 irregularity:                   # random guideway profile for cases with irregularity_seed (the paper has none)
   psd:                          # FRA vertical-profile PSD S = k A_v Oc^2 / (O^2 (O^2 + Oc^2)) [m^2/(rad/m)]

@@ -1,10 +1,14 @@
 # Validation of the config and helpers shared by the rule files.
+import functools
 import re
 import sys
 from pathlib import Path
 
+import numpy as np
+
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))  # the package, also without install
-from maglev_bridge.config import validate as validate_config
+from maglev_bridge.config import run_size, validate as validate_config
+from maglev_bridge.timestep import job_memory_mb
 from maglev_bridge.studies import case_sections as _case_sections, expand as expand_studies
 from maglev_bridge.studies import identified_name, variant_sections
 from maglev_bridge.studies import study_cases as _study_cases, track_parameter_rows
@@ -57,6 +61,26 @@ def case_params(wildcards):
 def case_sections(wildcards):
     """Every config section the coupled run of a case reads, its variant's overrides merged."""
     return _case_sections(config, VARIANTS, CASE_TABLE[wildcards.case])
+
+
+MODES_BOUND = 400  # bridge modes assumed for a job's memory before its modal basis exists
+
+
+@functools.lru_cache
+def basis_modes(model):
+    """Modes of a variant's basis, or MODES_BOUND while results/modal/{model}.npz is not made."""
+    path = Path(f"results/modal/{model}.npz")
+    if not path.exists():
+        return MODES_BOUND
+    with np.load(path) as f:
+        return len(f["freq"])
+
+
+def simulate_mem_mb(wildcards):
+    """Memory of a simulate job from the run's size (timestep.job_memory_mb)."""
+    case = CASE_TABLE[wildcards.case]
+    sections = _case_sections(config, VARIANTS, case)
+    return job_memory_mb(run_size(case, sections, basis_modes(case["model"])))
 
 
 def case_modal(wildcards):
@@ -113,6 +137,8 @@ def comparison_inputs(wildcards):
                 for i, c in enumerate(comparison_cases().values())}
     if "uq" in config:
         out["bands"] = "results/uq/bands.csv"
+    if "identification" in config:  # the dt guard of the convergence study passed
+        out["convergence"] = "results/studies/convergence.csv"
     return out
 
 
@@ -147,3 +173,40 @@ def identification_targets():
         if HAS_IDENTIFIED:
             out.append("results/figures/uq_forest.png")
     return out
+
+
+def _not_one_of(names):
+    """A wildcard regex matching any name except ``names``."""
+    return "(?!(?:" + "|".join(re.escape(n) for n in names) + ")$)[^/]+"
+
+
+def refuse_target(kind, known, key):
+    """Input function of the refusing rules: a target that is not a configured case or model
+    variant stops the DAG before any job runs, naming it and what is known."""
+
+    def refuse(wildcards):
+        raise ValueError(
+            f"{wildcards.name!r} is not a configured {kind} (config key '{key}'; known: "
+            f"{', '.join(sorted(known))})"
+        )
+
+    return refuse
+
+
+rule unknown_case:
+    output:
+        "results/sim/{name}.npz",
+        "results/metrics/{name}.json",
+    wildcard_constraints:
+        name=_not_one_of([*CASES, "modal", "local_modes"]),
+    input:
+        refuse_target("case", CASES, "cases"),
+
+
+rule unknown_model:
+    output:
+        "results/modal/{name}.npz",
+    wildcard_constraints:
+        name=_not_one_of(MODELS),
+    input:
+        refuse_target("model variant", MODELS, "variants"),

@@ -12,6 +12,7 @@ rule simulate:
             "src/maglev_bridge/modal.py",
             "src/maglev_bridge/control.py",
             "src/maglev_bridge/train.py",
+            "src/maglev_bridge/timestep.py",
         ],
     output:
         npz="results/sim/{case}.npz",
@@ -19,7 +20,7 @@ rule simulate:
         case=case_params,
         sections=case_sections,
     resources:
-        mem_mb=1500,
+        mem_mb=simulate_mem_mb,
         runtime=10,
     group:
         "sims"

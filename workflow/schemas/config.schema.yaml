@@ -143,9 +143,20 @@ properties:
   simulation:
     type: object
     additionalProperties: false
-    required: [dt, newmark, approach, free_vibration, tolerance, max_iterations, gap_limits, shape_step]
+    required: [dt, newmark, approach, free_vibration, tolerance, max_iterations, gap_limits, shape_step,
+               output_stride, memory_limit, dt_guard]
     properties:
-      dt: {type: number, minimum: 1.0e-6, maximum: 0.01, description: "time step [s]"}
+      dt: {type: number, minimum: 1.0e-6, maximum: 0.01, description: "time step [s] (checked against simulation.dt_guard)"}
+      output_stride: {type: integer, minimum: 1, maximum: 100000, description: "histories are stored every output_stride steps [-]"}
+      memory_limit: {type: number, minimum: 1.0e+7, maximum: 1.0e+12, description: "largest history memory of one run [bytes]"}
+      dt_guard:
+        type: object
+        additionalProperties: false
+        required: [period_error, samples_per_cutoff, convergence_error]
+        properties:
+          period_error: {type: number, exclusiveMinimum: 0, maximum: 0.1, description: "Newmark period error (omega dt)^2/12 allowed at the highest kept mode and the observer bandwidth [-]"}
+          samples_per_cutoff: {type: number, minimum: 2, maximum: 1000, description: "stored samples per period of the highest low-pass cut-off [-]"}
+          convergence_error: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "largest Richardson error estimate of the convergence study at dt [-]"}
       newmark:
         type: object
         additionalProperties: false
@@ -175,6 +186,7 @@ properties:
         local_wavelengths: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "keep only the global modes plus the local modes nearest to these wavelengths [m]"}
         f_max: {type: number, minimum: 10, maximum: 1000, description: "modal cut-off of this case, below the basis cut-off [Hz]"}
         dt: {type: number, minimum: 1.0e-6, maximum: 0.01, description: "time step of this case [s] (default simulation.dt)"}
+        output_stride: {type: integer, minimum: 1, maximum: 100000, description: "store this case's histories every output_stride steps [-] (default simulation.output_stride)"}
 
   metrics:
     type: object

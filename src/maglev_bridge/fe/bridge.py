@@ -113,6 +113,65 @@ def rail_section(track: dict[str, Any]) -> Section:
     )
 
 
+def _on_grid(x: float, dx: float) -> bool:
+    return abs(x / dx - round(x / dx)) < 1e-9
+
+
+def geometry_problems(
+    bridge: dict[str, Any], track: dict[str, Any], model: str
+) -> list[tuple[str, str, str]]:
+    """(section, key, problem) of every span-dependent position that does not fit the
+    structure, found before any mesh is built: the diaphragms must lie on the span, on girder
+    nodes, with one on each bearing (ref §3.2: six at 5 m on 25 m); in model A the F-rail
+    (free ends) must lie on the span, leave less than two rail-bed spacings bare at either end,
+    and every rail bed must fall on a girder node and an F-rail node."""
+    span, dx = bridge["span"], bridge["mesh"]["girder_dx"]
+    out = []
+    if not _on_grid(span, dx):
+        out.append(("bridge", "span", f"{span} m is not a multiple of mesh.girder_dx = {dx} m"))
+    xd = sorted(bridge["diaphragm"]["x"])
+    off = [x for x in xd if x < -1e-9 or x > span + 1e-9 or not _on_grid(x, dx)]
+    if off:
+        out.append(("bridge", "diaphragm.x", f"{off} m: not on a girder node of the {span} m span"))
+    if not xd or abs(xd[0]) > 1e-9 or abs(xd[-1] - span) > 1e-9:
+        out.append(
+            (
+                "bridge",
+                "diaphragm.x",
+                f"{xd} m: needs a diaphragm on each bearing, at 0 and at the span {span} m "
+                "(bridge.span)",
+            )
+        )
+    if model != "A":
+        return out
+    (x0, x1), s, rdx = track["rail_x"], track["support_spacing"], track["rail_dx"]
+    if not 0 <= x0 < x1 <= span:
+        return [
+            *out,
+            ("track", "rail_x", f"[{x0}, {x1}] m does not lie on the {span} m span (bridge.span)"),
+        ]
+    bare = max(x0, span - x1)
+    if bare >= 2 * s:
+        out.append(
+            (
+                "track",
+                "rail_x",
+                f"[{x0}, {x1}] m leaves {bare:g} m of the {span} m span (bridge.span) without "
+                f"F-rail at one end, two rail-bed spacings ({2 * s:g} m) or more: set "
+                "track.rail_x for this span",
+            )
+        )
+    if not _on_grid(x1 - x0, s):
+        out.append(("track", "rail_x", f"length {x1 - x0:g} m is not a multiple of {s} m"))
+    if not (_on_grid(x0, dx) and _on_grid(s, dx)):
+        out.append(
+            ("track", "support_spacing", f"rail beds at {x0} + k {s} m miss the {dx} m girder mesh")
+        )
+    if not _on_grid(s, rdx):
+        out.append(("track", "rail_dx", f"{rdx} m does not divide the bed spacing {s} m"))
+    return out
+
+
 def build_mesh(bridge: dict[str, Any], track: dict[str, Any], model: str) -> Mesh:
     """Mesh of model ``A`` (train-track-bridge) or ``B`` (train-bridge) from config sections."""
     if model not in MODELS:

@@ -3,6 +3,9 @@
 For the default and the identified set and both models, the paper's case is run at dt, 2 dt,
 dt / 2 (modes to ``modal.f_max``) and at dt with modes to ``f_max_check``; each row has the 80 Hz
 low-passed mid-span peaks and the mid-span deflection (``results/studies/convergence.csv``).
+The stage refuses (``TimeStepError``, naming ``simulation.dt``) when the Richardson estimate of
+the error at dt exceeds ``simulation.dt_guard.convergence_error`` (``timestep``); the table is
+written first, so the numbers behind the refusal can be read.
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ from typing import Any
 import pandas as pd
 
 from .. import identification as ident
-from .. import io, metrics
+from .. import io, metrics, timestep
 from ..fe.bridge import build_mesh
 from ..modal import extract
 from ..runner import run_case
@@ -57,4 +60,11 @@ def convergence_stage(
                     }
                     | {c: m.get(c, float("nan")) for c in COLUMNS}
                 )
+    problems = timestep.convergence_messages(
+        rows, COLUMNS[:2], config["simulation"]["dt_guard"]["convergence_error"]
+    )
+    if problems:
+        refused = Path(csv).with_suffix(".refused.csv")
+        io.save_table(refused, pd.DataFrame(rows))
+        raise timestep.TimeStepError("; ".join(problems) + f" (numbers: {refused})")
     io.save_table(csv, pd.DataFrame(rows))

@@ -84,7 +84,7 @@ def identify_stage(
     spec_cfg = config["identification"]
     spec = ident.unknowns(spec_cfg["unknowns"])
     facts, bases = io.reported_rows(reported), _bases(modal_npzs)
-    design = pd.concat([pd.read_csv(p) for p in design_csvs]).sort_values("sample")
+    design = pd.concat([io.load_table(p) for p in design_csvs]).sort_values("sample")
     design = design.reset_index(drop=True)
     names = [u.name for u in spec]
     default = ident.evaluate(bases, config, {}, spec)

@@ -50,7 +50,7 @@ def uq_collect_stage(
     """samples.csv, bands.csv and indices.csv from the batches."""
     out = Path(out_dir)
     spec = ident.unknowns(config["identification"]["unknowns"])
-    samples = pd.concat([pd.read_csv(p) for p in batch_csvs]).sort_values("sample")
+    samples = pd.concat([io.load_table(p) for p in batch_csvs]).sort_values("sample")
     samples = samples.reset_index(drop=True)
     expected = config["uq"]["base_samples"] * (len(spec) + 2)
     if len(samples) != expected:
