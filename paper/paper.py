@@ -92,9 +92,16 @@ display(Markdown(
 # observers, and at each step a fixed-point iteration on the interaction forces.
 
 # %% tags=["remove-input"]
+bench = RES / f"benchmarks/simulate/{cfg['paper']['cases']['A']}.tsv"
+job = (
+    f" (the whole job, reading and writing included, {pd.read_csv(bench, sep=chr(9))['s'].iloc[-1]:.1f}"
+    f" s: `{bench.relative_to(ROOT)}`)"
+    if bench.exists()
+    else ""
+)
 display(Markdown(
     f"At the converged step dt = {meta_a['dt']:.3g} s the model-A run takes {meta_a['n_steps']} "
-    f"steps in {meta_a['seconds']:.2f} s ({meta_a['steps_per_second']:.0f} steps/s) with "
+    f"steps{job} with "
     f"{meta_a['iterations_mean']:.2f} force iterations per step. Before integrating, the "
     "linearised coupled system with the train standing on the span is checked: its least-damped "
     f"mode is at {meta_a['stability']['least_damped_freq_hz']:.1f} Hz with "

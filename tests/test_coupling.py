@@ -55,19 +55,18 @@ def test_gap_leaving_its_limits_stops_the_run(config, vehicle, tracks):
 def test_unstable_coupled_system_is_refused(tmp_path, config):
     """Rayleigh 0.5 % lets the observer's phase lag above 50 Hz undamp the F-rail/magnet mode
     near 70 Hz (ref §10): the stage says so and writes nothing."""
-    from maglev_bridge import stages
+    from maglev_bridge.pipeline.modal import modal_stage
+    from maglev_bridge.pipeline.simulate import simulate_stage
 
     bridge = copy.deepcopy(config["bridge"])
     bridge["damping"]["zeta"] = 0.005
     out = tmp_path / "A_unstable.npz"
     modal_npz = tmp_path / "A.npz"
-    stages.modal_stage(
-        bridge, config["track"], config["modal"], "A", modal_npz, tmp_path / "modes.csv"
-    )
+    modal_stage(bridge, config["track"], config["modal"], "A", modal_npz, tmp_path / "modes.csv")
     with pytest.raises(
         SimulationError, match="case A_unstable: the linearised coupled system is unstable"
     ):
-        stages.simulate_stage(
+        simulate_stage(
             "A_unstable",
             {"model": "A", "speed_kmh": 100.0},
             modal_npz,

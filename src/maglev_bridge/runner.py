@@ -152,8 +152,6 @@ def run_case(
         "speed": speed,
         "dt": sim["dt"],
         "n_steps": n_steps,
-        "seconds": seconds,
-        "steps_per_second": n_steps / seconds,
         "iterations_mean": float(iters.mean()),
         "iterations_max": int(iters.max()),
         "tolerance": sim["tolerance"],

@@ -6,9 +6,7 @@ workflow scripts only redirect the log and call one of these.
 
 from __future__ import annotations
 
-import logging
 import time
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -20,97 +18,10 @@ from . import io, local_study, metrics, modal, studies
 from .config import parameter_table
 from .fe.bridge import build_mesh
 from .fe.static import uniform_line_load
-from .runner import HISTORY_FIELDS, run_case
+from .pipeline.log import log
 from .train import build_train
 
-log = logging.getLogger("maglev_bridge")
 Paths = list[str | Path]
-
-
-@contextmanager
-def log_to(path: str | Path | None):
-    """Send the package's log records (and warnings) to ``path`` and to stderr for one stage."""
-    handlers: list[logging.Handler] = [logging.StreamHandler()]
-    if path:
-        Path(path).parent.mkdir(parents=True, exist_ok=True)
-        handlers.append(logging.FileHandler(path, mode="w"))
-    fmt = logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s")
-    warnings_log = logging.getLogger("py.warnings")  # where captured warnings go
-    for h in handlers:
-        h.setFormatter(fmt)
-        log.addHandler(h)
-        warnings_log.addHandler(h)
-    log.setLevel(logging.INFO)
-    logging.captureWarnings(True)
-    try:
-        yield
-    except Exception:
-        log.exception("stage failed")
-        raise
-    finally:
-        logging.captureWarnings(False)
-        for h in handlers:
-            log.removeHandler(h)
-            warnings_log.removeHandler(h)
-            h.close()
-
-
-def modal_stage(
-    bridge: dict[str, Any],
-    track: dict[str, Any],
-    modal_cfg: dict[str, Any],
-    model: str,
-    npz: str | Path,
-    csv: str | Path,
-) -> dict[str, Any]:
-    """Build model A or B, extract its modes to ``f_max``, write the basis and the mode table."""
-    t0 = time.perf_counter()
-    mesh = build_mesh(bridge, track, model)
-    counts = mesh.element_counts()
-    log.info(
-        "model %s: %s elements (%s), %d nodes", model, counts["total"], counts, len(mesh.nodes)
-    )
-    try:
-        basis = modal.extract(mesh, modal_cfg["f_max"], modal_cfg["local_energy_share"])
-    except modal.ModalError as e:
-        raise modal.ModalError(
-            f"model {model}: {e} (check the stiffnesses of the bridge and track sections and "
-            "the variant's overrides)"
-        ) from e
-    seconds = time.perf_counter() - t0
-    n_local = int(np.sum(basis["kind"] == "local"))
-    log.info(
-        "model %s: %d modes <= %.0f Hz (%d local) in %.2f s; f1 = %.3f Hz",
-        model,
-        len(basis["freq"]),
-        modal_cfg["f_max"],
-        n_local,
-        seconds,
-        basis["freq"][0],
-    )
-    meta = {
-        "model": model,
-        "element_counts": counts,
-        "n_nodes": len(mesh.nodes),
-        "n_free_dofs": int((~mesh.fixed).sum()),
-        "f_max": modal_cfg["f_max"],
-        "local_energy_share": modal_cfg["local_energy_share"],
-        "bridge": bridge,
-        "track": track,
-    }
-    io.save_npz(npz, basis, meta)
-    table = pd.DataFrame(
-        {
-            "mode": np.arange(1, len(basis["freq"]) + 1),
-            "freq_hz": basis["freq"],
-            "kind": basis["kind"],
-            "wavelength_m": basis["wavelength"],
-            "rail_energy_share": basis["rail_share"],
-            "description": basis["description"],
-        }
-    )
-    io.save_table(csv, table)
-    return meta
 
 
 def table2(npz_a: str | Path, npz_b: str | Path, wavelengths: list[float], csv: str | Path) -> None:
@@ -124,22 +35,6 @@ def table2(npz_a: str | Path, npz_b: str | Path, wavelengths: list[float], csv: 
             ["model", "mode_type", "mode", "description", "freq_hz", "wavelength_m"]
         ],
     )
-
-
-def simulate_stage(
-    name: str,
-    case: dict[str, Any],
-    modal_npz: str | Path,
-    sections: dict[str, dict[str, Any]],
-    npz: str | Path,
-) -> dict[str, Any]:
-    """Coupled run of one case (``runner.run_case``), written to ``npz``; an unstable or failed
-    run writes nothing."""
-    basis, basis_meta = io.load_npz(modal_npz)
-    result, meta = run_case(basis, case, sections, name)
-    meta["mesh"] = basis_meta.get("element_counts")
-    io.save_npz(npz, result, meta, compress=False, single=HISTORY_FIELDS)
-    return meta
 
 
 def metrics_stage(sim_npz: str | Path, metrics_cfg: dict[str, Any], json: str | Path) -> None:

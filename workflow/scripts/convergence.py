@@ -1,7 +1,7 @@
 """Snakemake adapter of rule `convergence`."""
 
 from maglev_bridge.pipeline.convergence import convergence_stage
-from maglev_bridge.stages import log_to
+from maglev_bridge.pipeline.log import log_to
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

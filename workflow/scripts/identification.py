@@ -3,7 +3,7 @@
 from pathlib import Path
 
 from maglev_bridge.pipeline import identification as stage
-from maglev_bridge.stages import log_to
+from maglev_bridge.pipeline.log import log_to
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 bases = {"A": sm.input.a, "B": sm.input.b}

@@ -1,6 +1,7 @@
 """Snakemake adapter of rule `modal`."""
 
-from maglev_bridge.stages import log_to, modal_stage
+from maglev_bridge.pipeline.log import log_to
+from maglev_bridge.pipeline.modal import modal_stage
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

@@ -1,10 +1,11 @@
 """Snakemake adapter of the study rules: the table, then its figure."""
 
 from maglev_bridge import figures, stages
+from maglev_bridge.pipeline.log import log_to
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 out = [sm.output.png, sm.output.pdf]
-with stages.log_to(sm.log[0]):
+with log_to(sm.log[0]):
     if sm.rule == "speed_sweep":
         p = sm.params
         info = stages.speed_sweep_stage(
