@@ -447,7 +447,7 @@ def colour(row):
 
 
 display(HTML(shown.style.apply(colour, axis=1).set_table_styles(styles).hide(axis="index")
-             .to_html()))
+             .set_uuid("comparison").to_html()))  # table id T_comparison (tests/test_paper_browser.py)
 
 
 # %% [markdown]

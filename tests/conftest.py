@@ -1,7 +1,11 @@
-"""Shared fixtures: the default configuration and the modal bases of models A and B."""
+"""Shared fixtures: the default configuration, the modal bases of models A and B, and the
+comparison table of the up-to-date default DAG."""
 
+import subprocess
+import sys
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from maglev_bridge import config as cfg
@@ -76,3 +80,17 @@ def default_runs(config, vehicle, tracks):
         m: simulate(tracks[m], train, ctrl, 100 / 3.6, config["simulation"], f"{m}_100")
         for m in "AB"
     }
+
+
+@pytest.fixture(scope="session")
+def comparison():
+    targets = ["results/paper/comparison.csv", "results/paper/paper.html"]
+    run = subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", "2", *targets],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=1800,
+    )
+    assert run.returncode == 0, run.stderr[-3000:]
+    return pd.read_csv(ROOT / targets[0]).set_index("id")

@@ -28,20 +28,6 @@ def differs(row_id: str, which: str) -> bool:
 pytestmark = pytest.mark.workflow
 
 
-@pytest.fixture(scope="session")
-def comparison():
-    targets = ["results/paper/comparison.csv", "results/paper/paper.html"]
-    run = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--cores", "2", *targets],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=1800,
-    )
-    assert run.returncode == 0, run.stderr[-3000:]
-    return pd.read_csv(ROOT / targets[0]).set_index("id")
-
-
 def test_every_reported_value_has_a_row(comparison):
     assert list(comparison.index) == IDS
     assert set(DIFFERENCES) <= set(IDS)

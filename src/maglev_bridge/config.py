@@ -107,9 +107,47 @@ def _case_messages(config: dict[str, Any]) -> list[str]:
     messages = _references(config, variants, cases)
     return messages or (
         _geometry_messages(config, variants)
+        + _vehicle_messages(config, variants)
         + _duplicate_messages(config, variants, cases)
         + _run_size_messages(config, variants, cases)
     )
+
+
+def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
+    """Every variant's train and controller must build (a positive levitation stiffness) and
+    levitate stably on a rigid guideway (``stability.poles``, no bridge mode): unstable gains
+    are refused before any job; the coupled check with the bridge modes follows in the run."""
+    import json
+
+    from .control import build_controller
+    from .stability import poles, state_matrix
+    from .studies import variant_sections
+    from .train import build_train
+
+    out, seen = [], set()
+    for name in variants:
+        s = variant_sections(config, variants, name)
+        vehicle = {k: s[k] for k in ("train", "electromagnet", "controller")}
+        key = json.dumps(vehicle, sort_keys=True)
+        if key in seen:
+            continue
+        seen.add(key)
+        where = "controller" if name in ("A", "B") else f"variants.{name}"
+        try:
+            train = build_train(s["train"])
+            ctrl = build_controller(s["electromagnet"], s["controller"], train.static_force)
+        except ValueError as e:
+            out.append(f"config key '{where}': {e}")
+            continue
+        p = poles(state_matrix(train, ctrl))
+        if not p.stable:
+            out.append(
+                f"config key '{where}': the train levitates unstably on a rigid guideway with "
+                f"these gains (a pole with real part {p.max_real:+.3g} 1/s; least-damped "
+                f"oscillation {p.freq:.2f} Hz at {100 * p.zeta:.2f} %): check controller.kp, "
+                "kv, ka, ki and controller.observer"
+            )
+    return out
 
 
 def _where(config: dict[str, Any], variant: str, section: str, key: str) -> str:

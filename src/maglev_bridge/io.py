@@ -84,10 +84,17 @@ def save_npz(
 ) -> None:
     """Write arrays plus a JSON metadata string; keys in ``single`` are stored as float32
     (response histories: 7 significant digits), ``compress=False`` skips zlib (float noise
-    does not compress and costs seconds)."""
+    does not compress and costs seconds). The file is what ``np.savez`` writes with every zip
+    member dated 1980-01-01, so equal arrays give equal bytes."""
     payload = {k: np.asarray(v, np.float32 if k in single else None) for k, v in arrays.items()}
     payload["meta"] = np.array(json.dumps(_jsonable({"format": FORMAT} | (meta or {}))))
-    (np.savez_compressed if compress else np.savez)(_ready(path), **payload)
+    method = zipfile.ZIP_DEFLATED if compress else zipfile.ZIP_STORED
+    with zipfile.ZipFile(_ready(path), "w", compression=method, allowZip64=True) as zf:
+        for key, value in payload.items():
+            info = zipfile.ZipInfo(f"{key}.npy", date_time=(1980, 1, 1, 0, 0, 0))
+            info.compress_type = method
+            with zf.open(info, "w", force_zip64=True) as member:
+                np.lib.format.write_array(member, value, allow_pickle=False)
 
 
 def load_npz(path: Path | str) -> tuple[dict[str, np.ndarray], dict[str, Any]]:

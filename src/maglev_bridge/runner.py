@@ -49,7 +49,7 @@ def _profile(sections, seed, train, sim, speed) -> tuple[np.ndarray, np.ndarray]
     return x, r
 
 
-def _guard(name, case, sim, freq, sections, train) -> None:
+def _guard(name, case, sim, freq, sections, train) -> timestep.RunSize:
     """Refuse a run whose dt cannot resolve its kept modes or its observer, or whose histories
     exceed ``simulation.memory_limit`` (``timestep``), before any step is taken."""
     guard = sim["dt_guard"]
@@ -69,6 +69,7 @@ def _guard(name, case, sim, freq, sections, train) -> None:
             f"{sim['memory_limit'] / 1e9:g} GB: set cases.{name}.output_stride to "
             f"{int(np.ceil(size.stride * size.bytes / sim['memory_limit']))} or more"
         )
+    return size
 
 
 def run_case(
@@ -99,7 +100,7 @@ def run_case(
     line_start = float(basis[f"x_{modal.loaded_line(basis)}"][0])
     if line_start < 0:  # a rail running on over the approach: start as far before its end
         sim = sim | {"approach": sim["approach"] - line_start}
-    _guard(name, case, sim, basis["freq"][modes], sections, train)
+    size = _guard(name, case, sim, basis["freq"][modes], sections, train)
     speed = case["speed_kmh"] / 3.6
     frozen_nose = bridge["span"] / 2 + train.length / 2  # train centred on the span
     p = poles(
@@ -135,8 +136,8 @@ def run_case(
     t0 = time.perf_counter()
     result = simulate(track, train, ctrl, speed, sim, name, irregularity=profile)
     seconds = time.perf_counter() - t0
-    n_steps = len(result["t"]) - 1
-    iters = result["iterations"][1:]
+    n_steps = size.steps
+    iters = result["iterations"][1:]  # at the stored steps
     log.info(
         "%s: %d steps in %.2f s (%.0f steps/s), %.2f force iterations per step (max %d)",
         name,

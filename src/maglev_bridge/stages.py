@@ -146,7 +146,11 @@ def render_paper(source: str | Path, root: str | Path, ipynb: str | Path, html: 
     Path(ipynb).parent.mkdir(parents=True, exist_ok=True)
     nbformat.write(nb, str(ipynb))
     body, _ = HTMLExporter(
-        exclude_input=True, exclude_input_prompt=True, exclude_output_prompt=True
+        exclude_input=True,
+        exclude_input_prompt=True,
+        exclude_output_prompt=True,
+        extra_template_basedirs=[str(Path(source).parent / "template")],
+        template_name="offline",  # paper/template/offline: no scripts from CDNs
     ).from_notebook_node(nb)
     Path(html).write_text(body)
 

@@ -127,7 +127,8 @@ def convergence_messages(rows: list[dict[str, Any]], columns: tuple[str, ...], l
 class RunSize:
     """The stored histories of one run (``coupling.simulate``): q and qdd per mode; force, gap
     and current per force point; body and frame accelerations per module; time, nose position,
-    iterations and four response channels; every ``stride``-th step and step 0."""
+    iterations and four response channels (two in model B: there an upper bound); every
+    ``stride``-th step and step 0."""
 
     steps: int
     stride: int

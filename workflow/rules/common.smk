@@ -68,12 +68,13 @@ MODES_BOUND = 400  # bridge modes assumed for a job's memory before its modal ba
 
 @functools.lru_cache
 def basis_modes(model):
-    """Modes of a variant's basis, or MODES_BOUND while results/modal/{model}.npz is not made."""
-    path = Path(f"results/modal/{model}.npz")
-    if not path.exists():
+    """Modes of a variant's basis, or MODES_BOUND while results/modal/{model}.npz is not made
+    (or cannot be read)."""
+    try:
+        with np.load(f"results/modal/{model}.npz") as f:
+            return len(f["freq"])
+    except Exception:  # not made yet, or unreadable: the job itself names the file
         return MODES_BOUND
-    with np.load(path) as f:
-        return len(f["freq"])
 
 
 def simulate_mem_mb(wildcards):

@@ -5,6 +5,7 @@ rule paper:
     input:
         source="paper/paper.py",
         differences="paper/differences.yaml",
+        template="paper/template/offline/index.html.j2",
         comparison=rules.compare.output.csv,
         figures=[f"results/figures/{name}.png" for name in FIGURES],
         tables=["results/tables/table1.csv", "results/tables/table2.csv"],

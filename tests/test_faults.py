@@ -1,0 +1,163 @@
+"""Fault injection on the smoke DAG: a run killed mid-way resumes to the same bytes as an
+uninterrupted one, a corrupt intermediate is named with the rule that makes it, and physically
+bad inputs are refused with the key named and no output left behind.
+
+Each run happens in a scratch copy of the workflow (as in tests/test_workflow.py).
+"""
+
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+TARGETS = [
+    "results/tables/table2.csv",
+    "results/tables/modes_A.csv",
+    "results/tables/modes_B.csv",
+    "results/metrics/A_100.json",
+    "results/metrics/B_100.json",
+    "results/metrics/A_100_L7.2.json",
+]
+SMOKE = ["--configfile", "workflow/config/smoke.yaml"]
+pytestmark = pytest.mark.workflow
+
+
+def scratch(path: Path) -> Path:
+    path.mkdir(parents=True, exist_ok=True)
+    shutil.copy(ROOT / "Snakefile", path / "Snakefile")
+    for name in ("workflow", "paper", "src"):
+        (path / name).symlink_to(ROOT / name)
+    return path
+
+
+def command(*args: str) -> list[str]:
+    return [sys.executable, "-m", "snakemake", "--cores", "2", *args]
+
+
+def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(command(*args), cwd=workdir, capture_output=True, text=True, timeout=600)
+
+
+def results(workdir: Path) -> dict[str, bytes]:
+    return {
+        p.relative_to(workdir).as_posix(): p.read_bytes()
+        for p in sorted((workdir / "results").rglob("*"))
+        if p.suffix in (".csv", ".npz", ".json") and "benchmarks" not in p.parts
+    }
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """One uninterrupted smoke run of TARGETS."""
+    workdir = scratch(tmp_path_factory.mktemp("reference"))
+    run = snakemake(workdir, *TARGETS, *SMOKE)
+    assert run.returncode == 0, run.stderr[-3000:]
+    return workdir
+
+
+def test_killed_run_resumes_to_the_same_bytes(reference, tmp_path):
+    """kill -9 of the whole Snakemake process group once the first simulation is written, then
+    --unlock and --rerun-incomplete: every table, npz and json equals the uninterrupted run's,
+    byte for byte (the npz members carry no time stamp, the modes are canonical)."""
+    workdir = scratch(tmp_path / "killed")
+    proc = subprocess.Popen(
+        command(*TARGETS, *SMOKE),
+        cwd=workdir,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,
+    )
+    deadline = time.monotonic() + 300
+    while not list((workdir / "results/sim").glob("*.npz")) and proc.poll() is None:
+        assert time.monotonic() < deadline, "no simulation written in 300 s"
+        time.sleep(0.2)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert proc.returncode != 0, "the run ended before it could be killed"
+    missing = [t for t in TARGETS if not (workdir / t).exists()]
+    assert missing, "every target existed when the run was killed"
+    assert snakemake(workdir, "--unlock", *SMOKE).returncode == 0
+    resumed = snakemake(workdir, *TARGETS, *SMOKE, "--rerun-incomplete")
+    assert resumed.returncode == 0, resumed.stderr[-3000:]
+    ours, theirs = results(workdir), results(reference)
+    assert sorted(ours) == sorted(theirs)
+    differ = [name for name in ours if ours[name] != theirs[name]]
+    assert not differ, f"differ from the uninterrupted run: {differ}"
+
+
+BAD_RUNS = {
+    "coupled instability": (
+        "bridge: {damping: {zeta: 0.005}}\n",
+        "results/sim/A_100.npz",
+        "case A_100: the linearised coupled system is unstable",
+    ),
+    "histories above the memory limit": (
+        "simulation: {memory_limit: 1.0e+9}\ncases: {A_1: {model: A, speed_kmh: 1.0}}\n",
+        "results/sim/A_1.npz",
+        "case A_1: its histories need 1.",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD_RUNS))
+def test_bad_run_is_refused_before_a_step_and_leaves_nothing(reference, name):
+    """Refusals that need the modal basis (after `modal`, before the first step)."""
+    text, target, message = BAD_RUNS[name]
+    (reference / "bad.yaml").write_text(text)
+    run = snakemake(reference, target, *SMOKE, "bad.yaml")
+    assert run.returncode != 0
+    assert message in run.stderr + run.stdout
+    assert not (reference / target).exists()
+
+
+BAD_CONFIGS = {
+    "coarse dt": ("simulation: {dt: 0.002}\n", "config key 'simulation.dt': 0.002 s is above"),
+    "gains below the levitation stiffness": (
+        "controller: {kp: 3000.0}\n",
+        "config key 'controller': controller.kp = 3000.0 A/m must exceed i0/c0",
+    ),
+    "variant with a string": (
+        "variants: {Ax: {base: A, track: {k_support: stiff}}}\n"
+        "cases: {Ax_100: {model: Ax, speed_kmh: 100.0}}\n",
+        "config key 'variants.Ax.track.k_support': 'stiff' is not of type 'number'",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD_CONFIGS))
+def test_bad_config_is_refused_before_any_job(tmp_path, name):
+    text, message = BAD_CONFIGS[name]
+    workdir = scratch(tmp_path / "bad")
+    (workdir / "bad.yaml").write_text(text)
+    run = snakemake(workdir, *TARGETS, *SMOKE, "bad.yaml")
+    assert run.returncode != 0
+    assert message in run.stderr + run.stdout
+    assert not (workdir / "results").exists()
+
+
+def test_target_that_is_not_a_case_is_named(tmp_path):
+    workdir = scratch(tmp_path / "target")
+    run = snakemake(workdir, "-n", "results/sim/A_99.npz", *SMOKE)
+    assert run.returncode != 0
+    assert "'A_99' is not a configured case (config key 'cases'" in run.stderr + run.stdout
+
+
+def test_corrupt_intermediate_is_named_with_its_rule(reference):
+    """Half of results/modal/A.npz cut off (a write that died): the next run of a case on it
+    stops naming the file and rule `modal`, and leaves no simulation behind. Runs last: it
+    breaks the reference workdir."""
+    basis = reference / "results/modal/A.npz"
+    data = basis.read_bytes()
+    basis.write_bytes(data[: len(data) // 2])
+    run = snakemake(reference, "results/sim/A_100.npz", *SMOKE)
+    assert run.returncode != 0
+    out = run.stderr + run.stdout
+    assert "results/modal/A.npz: truncated or not a valid npz file" in out
+    assert "rule `modal`" in out
+    assert not (reference / "results/sim/A_100.npz").exists()

@@ -1,0 +1,298 @@
+"""Nothing silently wrong: the time-step rule against Newmark itself, physically bad configs
+refused before any job with the key named, the memory of a run from its size, canonical modes,
+and result files that fail with their path and the rule that makes them."""
+
+import copy
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from maglev_bridge import config as cfg
+from maglev_bridge import io, modal, timestep
+from maglev_bridge.newmark import Newmark, integrate
+from maglev_bridge.studies import case_sections, expand, merge
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_period_error_rule_is_what_newmark_does():
+    """At the guard's limit, omega dt = sqrt(12 period_error), an undamped SDOF integrated with
+    average acceleration lengthens its period by period_error (to leading order; exactly
+    x / arctan(x) - 1 with x = omega dt / 2): measured from zero crossings over 200 periods."""
+    guard = {"period_error": 0.01}
+    f = 150.0
+    lim = timestep.mode_limit(f, guard)
+    omega = 2 * np.pi * f
+    steps = int(200 / (f * lim.dt))
+    t, u, _, _ = integrate(
+        Newmark(np.array([1.0]), np.array([0.0]), np.array([omega**2]), lim.dt),
+        lambda s: np.zeros(1),
+        np.array([1.0]),
+        np.zeros(1),
+        steps,
+    )
+    u = u[0]
+    up = np.flatnonzero((u[:-1] < 0) & (u[1:] >= 0))  # upward zero crossings, interpolated
+    tc = t[up] - u[up] * (t[up + 1] - t[up]) / (u[up + 1] - u[up])
+    period = np.diff(tc).mean()
+    assert period * f - 1 == pytest.approx(0.01, rel=0.02)
+    x = omega * lim.dt / 2
+    assert period * f - 1 == pytest.approx(x / math.atan(x) - 1, rel=1e-3)
+
+
+@pytest.fixture(scope="module")
+def base():
+    return cfg.load(ROOT / "workflow/config/config.yaml")
+
+
+BAD = {
+    "coarse dt": ("simulation: {dt: 0.002}", "config key 'simulation.dt': 0.002 s is above"),
+    "dt above the mode rule": (
+        "simulation: {dt: 5.0e-4}",
+        "the highest kept mode, 150 Hz, would lengthen its period",
+    ),
+    "case dt": (
+        "cases: {A_100: {model: A, speed_kmh: 100.0, dt: 0.001}}",
+        "config key 'cases.A_100.dt'",
+    ),
+    "stride below the filter": (
+        "simulation: {output_stride: 8}",
+        "fewer than 20 samples per period of the 80 Hz low-pass cut-off",
+    ),
+    "variant with a string": (
+        "variants: {Ax: {base: A, bridge: {damping: {zeta: high}}}}",
+        "config key 'variants.Ax.bridge.damping.zeta': 'high' is not of type 'number'",
+    ),
+    "variant typo": (
+        "variants: {Ax: {base: A, bridge: {dampng: {zeta: 0.01}}}}",
+        "config key 'variants.Ax.bridge': Additional properties are not allowed ('dampng'",
+    ),
+    "variant negative stiffness": (
+        "variants: {Ax: {base: A, track: {k_support: -6.0e+7}}}",
+        "config key 'variants.Ax.track.k_support': -60000000.0 is less than the minimum",
+    ),
+    "variant longer span": (
+        "variants: {Ax: {base: A, bridge: {span: 30.0}}}",
+        "needs a diaphragm on each bearing, at 0 and at the span 30.0 m",
+    ),
+    "rail off the span": (
+        "variants: {Ax: {base: A, bridge: {span: 30.0, diaphragm: {x: [0.0, 10.0, 20.0, 30.0]}}}}",
+        "config key 'track.rail_x' (variant Ax): [0.6, 24.6] m leaves 5.4 m",
+    ),
+    "duplicate case": (
+        "cases: {A_100_again: {model: A, speed_kmh: 100.0}}",
+        "config key 'cases.A_100_again': runs the same as case 'A_100'",
+    ),
+    "duplicate variant": (
+        "variants: {A_same: {base: A}}",
+        "config key 'variants.A_same': builds the same model as variant 'A'",
+    ),
+    "gains below the levitation stiffness": (
+        "controller: {kp: 3000.0}",
+        "config key 'controller': controller.kp = 3000.0 A/m must exceed i0/c0 = 3185 A/m",
+    ),
+    "variant with an integral gain too high": (
+        "variants: {A_ki: {base: A, controller: {ki: 1.0e+5}}}",
+        "config key 'variants.A_ki': the train levitates unstably on a rigid guideway",
+    ),
+    "speed below the schema": (
+        "cases: {A_0: {model: A, speed_kmh: 0.5}}",
+        "config key 'cases.A_0.speed_kmh': 0.5 is less than the minimum of 1",
+    ),
+    "1 km/h with a small memory limit": (
+        "simulation: {memory_limit: 1.0e+9}\ncases: {A_1: {model: A, speed_kmh: 1.0}}",
+        "config key 'cases.A_1': its histories need at least 3.",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", list(BAD))
+def test_bad_config_is_refused_naming_the_key(base, name):
+    text, message = BAD[name]
+    with pytest.raises(cfg.ConfigError) as err:
+        cfg.validate(merge(base, yaml.safe_load(text)))
+    assert message in str(err.value)
+
+
+def test_a_fine_variant_and_a_derived_span_pass(base):
+    """The guards refuse only what is wrong: a 30 m span with its own diaphragms and rail."""
+    good = merge(
+        base,
+        {
+            "variants": {
+                "A30": {
+                    "base": "A",
+                    "bridge": {
+                        "span": 30.0,
+                        "diaphragm": {"x": [0.0, 6.0, 12.0, 18.0, 24.0, 30.0]},
+                    },
+                    "track": {"rail_x": [0.6, 29.4]},
+                }
+            }
+        },
+    )
+    cfg.validate(good)
+
+
+def test_history_size_is_the_runs_arrays(config, bases):
+    """``RunSize.bytes`` equals the float64 histories a model-A run holds, stored at step 0 and
+    every 7th step: n_steps // 7 + 1 samples, the last one at or before the end."""
+    from maglev_bridge.runner import run_case
+
+    variants, cases = expand(config)
+    case = cases["A_100"] | {"output_stride": 7}
+    sections = case_sections(config, variants, case)
+    run, meta = run_case(bases["A"], case, sections, "A_100")
+    size = cfg.run_size(case, sections, n_modes=len(meta["modes"]))
+    assert size.samples == len(run["t"]) == meta["n_steps"] // 7 + 1
+    assert run["t"][-1] == pytest.approx(7 * (size.samples - 1) * sections["simulation"]["dt"])
+    held = sum(a.size for a in run.values()) * 8
+    assert held == size.bytes
+
+
+def test_decimated_histories_are_the_full_ones_subsampled(config, bases):
+    from maglev_bridge.runner import run_case
+
+    variants, cases = expand(config)
+    sections = case_sections(config, variants, cases["B_100"])
+    full, _ = run_case(bases["B"], cases["B_100"], sections, "B_100")
+    every4, _ = run_case(bases["B"], cases["B_100"] | {"output_stride": 4}, sections, "B_100")
+    for key, value in every4.items():
+        np.testing.assert_allclose(value, full[key][..., ::4], rtol=1e-12, atol=1e-15)
+
+
+def test_one_km_h_is_refused_with_the_size_it_needs(config, bases):
+    """Model A at 1 km/h: 2.1e6 steps; with the 66 modes its histories need 5.9 GB, above the
+    4 GB limit: refused before any step, with the size and the stride that would fit."""
+    from maglev_bridge.runner import run_case
+
+    variants, _ = expand(config)
+    case = {"model": "A", "speed_kmh": 1.0}
+    sections = case_sections(config, variants, case)
+    with pytest.raises(timestep.TimeStepError, match=r"need 5\.\d\d GB (?s:.*)stride to 2 or"):
+        run_case(bases["A"], case, sections, "A_1")
+
+
+SLOW_RUN = """
+import resource, sys, yaml
+from maglev_bridge import config as cfg, studies, timestep
+from maglev_bridge.pipeline.simulate import simulate_stage
+c = cfg.load(sys.argv[1])
+variants, _ = studies.expand(c)
+case = {"model": "B", "speed_kmh": 20.0}
+sections = studies.case_sections(c, variants, case)
+simulate_stage("B_20", case, sys.argv[2], sections, sys.argv[3])
+print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3)
+"""
+
+
+def test_declared_memory_covers_a_slow_run(tmp_path, config, bases):
+    """The memory a simulate job declares (``timestep.job_memory_mb``) covers the peak RSS
+    of the whole stage, measured in a fresh process, for a run five times the default length
+    (model B at 20 km/h)."""
+    basis = tmp_path / "B.npz"
+    io.save_npz(basis, bases["B"])
+    run = subprocess.run(
+        [sys.executable, "-c", SLOW_RUN, str(ROOT / "workflow/config/config.yaml"), str(basis),
+         str(tmp_path / "B_20.npz")],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert run.returncode == 0, run.stderr[-2000:]
+    peak_mb = float(run.stdout.split()[-1])
+    variants, _ = expand(config)
+    case = {"model": "B", "speed_kmh": 20.0}
+    size = cfg.run_size(case, case_sections(config, variants, case), len(bases["B"]["freq"]))
+    declared = timestep.job_memory_mb(size)
+    assert peak_mb < declared < 4 * peak_mb
+
+
+def test_modal_extraction_twice_gives_the_same_bytes(tmp_path, config):
+    from maglev_bridge.pipeline.modal import modal_stage
+
+    for k in (1, 2):
+        modal_stage(
+            config["bridge"], config["track"], config["modal"], "A",
+            tmp_path / f"A{k}.npz", tmp_path / f"modes{k}.csv",
+        )  # fmt: skip
+    for name in ("A{}.npz", "modes{}.csv"):
+        one, two = (tmp_path / name.format(k) for k in (1, 2))
+        assert one.read_bytes() == two.read_bytes(), name
+
+
+def test_modes_do_not_depend_on_the_start_vector(config, monkeypatch):
+    """Another ARPACK start vector gives the same canonical basis: the degenerate pair is
+    rotated to the same two modes, every sign is the same (to the solver's accuracy)."""
+    from maglev_bridge.fe.bridge import build_mesh
+
+    mesh = build_mesh(config["bridge"], config["track"], "A")
+    one = modal.extract(mesh, 150.0, 0.5)
+    monkeypatch.setattr(modal, "START_SEED", 7)
+    two = modal.extract(mesh, 150.0, 0.5)
+    assert len(modal.degenerate_groups(one["freq"])) >= 1
+    for key in ("phi_girder_uz", "phi_rail_uz", "spring_delta", "freq"):
+        np.testing.assert_allclose(one[key], two[key], atol=1e-9, rtol=0)
+
+
+def test_canonical_rotation_localises_a_degenerate_pair():
+    """Two identical uncoupled oscillators at x = 0 and x = 1 (M = I), given as an arbitrary
+    rotation of their modes: the canonical basis is one oscillator each, in ascending x."""
+    import scipy.sparse as sp
+
+    angle = 0.7
+    R = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+    phi = modal.canonical_rotation(R, np.array([5.0, 5.0]), sp.eye(2), np.array([0.0, 1.0]))
+    np.testing.assert_allclose(np.abs(phi), np.eye(2), atol=1e-14)
+    assert modal.degenerate_groups(np.array([1.0, 2.0, 2.0 * (1 + 1e-12), 3.0]))[0].tolist() == [
+        1,
+        2,
+    ]
+    assert modal.degenerate_groups(np.array([1.0, 1.0 + 1e-6])) == []
+
+
+def test_inertia_count_matches_the_eigenvalues():
+    rng = np.random.default_rng(3)
+    import scipy.sparse as sp
+
+    Q, _ = np.linalg.qr(rng.standard_normal((12, 12)))
+    w = np.array([-3.0, -0.5, *np.linspace(0.1, 9.0, 10)])
+    A = sp.csc_matrix(Q @ np.diag(w) @ Q.T)
+    assert modal.negative_pivots(A) == 2
+    assert modal.negative_pivots(sp.csc_matrix(Q @ np.diag(np.abs(w)) @ Q.T)) == 0
+
+
+def test_negative_stiffness_is_refused_naming_the_model(tmp_path, config):
+    from maglev_bridge.pipeline.modal import modal_stage
+
+    track = copy.deepcopy(config["track"]) | {"k_support": -6.0e7}
+    with pytest.raises(modal.ModalError, match="model A: the stiffness matrix is not positive"):
+        modal_stage(config["bridge"], track, config["modal"], "A", tmp_path / "A.npz",
+                    tmp_path / "modes.csv")  # fmt: skip
+    assert not (tmp_path / "A.npz").exists()
+
+
+def test_result_files_fail_with_path_and_rule(tmp_path):
+    modal_dir = tmp_path / "results/modal"
+    good = modal_dir / "A.npz"
+    io.save_npz(good, {"freq": np.arange(3.0)})
+    assert io.load_npz(good)[1]["format"] == io.FORMAT
+    data = good.read_bytes()
+    bad = modal_dir / "B.npz"
+    bad.write_bytes(data[: len(data) // 2])  # a half-written file
+    with pytest.raises(io.InputFileError, match=r"results/modal/B\.npz: truncated .*rule `modal`"):
+        io.load_npz(bad)
+    with pytest.raises(io.InputFileError, match=r"results/sim/X\.npz: missing; .*`simulate`"):
+        io.load_npz(tmp_path / "results/sim/X.npz")
+    old = modal_dir / "old.npz"
+    np.savez(old, freq=np.arange(3.0))  # written by an earlier layout: no format
+    with pytest.raises(io.InputFileError, match="written in format 1, this code reads format 2"):
+        io.load_npz(old)
+    js = tmp_path / "results/metrics/A_100.json"
+    js.parent.mkdir(parents=True)
+    js.write_text('{"a": 1,')
+    with pytest.raises(io.InputFileError, match=r"A_100\.json: truncated .*rule `metrics`"):
+        io.load_json(js)
