@@ -94,3 +94,10 @@ def comparison():
     )
     assert run.returncode == 0, run.stderr[-3000:]
     return pd.read_csv(ROOT / targets[0]).set_index("id")
+
+
+def pytest_collection_modifyitems(items):
+    """The SLURM scale-out test runs last: once slurm is installed and its daemons stopped,
+    every Snakemake start waits ~10 s for `scontrol` (the slurm executor plugin asks it at
+    import), which would slow every later workflow test."""
+    items.sort(key=lambda item: item.nodeid.startswith("tests/test_slurm.py"))

@@ -177,8 +177,8 @@ def identification_targets():
 
 
 def _not_one_of(names):
-    """A wildcard regex matching any name except ``names``."""
-    return "(?!(?:" + "|".join(re.escape(n) for n in names) + ")$)[^/]+"
+    """A wildcard regex matching any file stem except ``names`` (before .npz or .json)."""
+    return "(?!(?:" + "|".join(re.escape(n) for n in names) + r")\.(?:npz|json)$)[^/]+"
 
 
 def refuse_target(kind, known, key):
