@@ -96,6 +96,49 @@ def comparison():
     return pd.read_csv(ROOT / targets[0]).set_index("id")
 
 
+SMOKE_TARGETS = [
+    "results/tables/table2.csv",
+    "results/tables/modes_A.csv",
+    "results/tables/modes_B.csv",
+    "results/metrics/A_100.json",
+    "results/metrics/B_100.json",
+    "results/metrics/A_100_L7.2.json",
+]
+SMOKE = ["--configfile", "workflow/config/smoke.yaml"]
+
+
+def scratch(path: Path) -> Path:
+    """A scratch copy of the workflow (Snakefile copied; workflow/, paper/, src/ linked), so
+    results/ of the checkout is never touched."""
+    import shutil
+
+    path.mkdir(parents=True, exist_ok=True)
+    shutil.copy(ROOT / "Snakefile", path / "Snakefile")
+    for name in ("workflow", "paper", "src"):
+        (path / name).symlink_to(ROOT / name)
+    return path
+
+
+def snakemake_in(workdir: Path, *args: str, cores: int = 2) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "--cores", str(cores), *args],
+        cwd=workdir,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+
+
+@pytest.fixture(scope="session")
+def smoke_run(tmp_path_factory):
+    """One uninterrupted run of the smoke DAG's SMOKE_TARGETS in a scratch workdir (read-only
+    for the tests that share it: copy it before breaking anything)."""
+    workdir = scratch(tmp_path_factory.mktemp("smoke"))
+    run = snakemake_in(workdir, *SMOKE_TARGETS, *SMOKE)
+    assert run.returncode == 0, run.stderr[-3000:]
+    return workdir
+
+
 def pytest_collection_modifyitems(items):
     """The SLURM scale-out test runs last: once slurm is installed and its daemons stopped,
     every Snakemake start waits ~10 s for `scontrol` (the slurm executor plugin asks it at

@@ -15,25 +15,11 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-TARGETS = [
-    "results/tables/table2.csv",
-    "results/tables/modes_A.csv",
-    "results/tables/modes_B.csv",
-    "results/metrics/A_100.json",
-    "results/metrics/B_100.json",
-    "results/metrics/A_100_L7.2.json",
-]
-SMOKE = ["--configfile", "workflow/config/smoke.yaml"]
+from conftest import SMOKE as SMOKE_ARGS
+from conftest import SMOKE_TARGETS, scratch, snakemake_in
+
+TARGETS, SMOKE = SMOKE_TARGETS, SMOKE_ARGS
 pytestmark = pytest.mark.workflow
-
-
-def scratch(path: Path) -> Path:
-    path.mkdir(parents=True, exist_ok=True)
-    shutil.copy(ROOT / "Snakefile", path / "Snakefile")
-    for name in ("workflow", "paper", "src"):
-        (path / name).symlink_to(ROOT / name)
-    return path
 
 
 def command(*args: str) -> list[str]:
@@ -41,7 +27,7 @@ def command(*args: str) -> list[str]:
 
 
 def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(command(*args), cwd=workdir, capture_output=True, text=True, timeout=600)
+    return snakemake_in(workdir, *args)
 
 
 def results(workdir: Path) -> dict[str, bytes]:
@@ -52,16 +38,15 @@ def results(workdir: Path) -> dict[str, bytes]:
     }
 
 
-@pytest.fixture(scope="module")
-def reference(tmp_path_factory):
-    """One uninterrupted smoke run of TARGETS."""
-    workdir = scratch(tmp_path_factory.mktemp("reference"))
-    run = snakemake(workdir, *TARGETS, *SMOKE)
-    assert run.returncode == 0, run.stderr[-3000:]
-    return workdir
+@pytest.fixture
+def reference(smoke_run, tmp_path):
+    """A private copy of the shared smoke run (results and Snakemake's records)."""
+    copy = tmp_path / "reference"
+    shutil.copytree(smoke_run, copy, symlinks=True)
+    return copy
 
 
-def test_killed_run_resumes_to_the_same_bytes(reference, tmp_path):
+def test_killed_run_resumes_to_the_same_bytes(smoke_run, tmp_path):
     """kill -9 of the whole Snakemake process group once the first simulation is written, then
     --unlock and --rerun-incomplete: every table, npz and json equals the uninterrupted run's,
     byte for byte (the npz members carry no time stamp, the modes are canonical)."""
@@ -85,7 +70,7 @@ def test_killed_run_resumes_to_the_same_bytes(reference, tmp_path):
     assert snakemake(workdir, "--unlock", *SMOKE).returncode == 0
     resumed = snakemake(workdir, *TARGETS, *SMOKE, "--rerun-incomplete")
     assert resumed.returncode == 0, resumed.stderr[-3000:]
-    ours, theirs = results(workdir), results(reference)
+    ours, theirs = results(workdir), results(smoke_run)
     assert sorted(ours) == sorted(theirs)
     differ = [name for name in ours if ours[name] != theirs[name]]
     assert not differ, f"differ from the uninterrupted run: {differ}"
@@ -150,8 +135,7 @@ def test_target_that_is_not_a_case_is_named(tmp_path):
 
 def test_corrupt_intermediate_is_named_with_its_rule(reference):
     """Half of results/modal/A.npz cut off (a write that died): the next run of a case on it
-    stops naming the file and rule `modal`, and leaves no simulation behind. Runs last: it
-    breaks the reference workdir."""
+    stops naming the file and rule `modal`, and leaves no simulation behind."""
     basis = reference / "results/modal/A.npz"
     data = basis.read_bytes()
     basis.write_bytes(data[: len(data) // 2])

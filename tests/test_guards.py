@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from maglev_bridge import config as cfg
-from maglev_bridge import io, modal, timestep
+from maglev_bridge import guards, io, modal, timestep
 from maglev_bridge.newmark import Newmark, integrate
 from maglev_bridge.studies import case_sections, expand, merge
 
@@ -148,7 +148,7 @@ def test_history_size_is_the_runs_arrays(config, bases):
     case = cases["A_100"] | {"output_stride": 7}
     sections = case_sections(config, variants, case)
     run, meta = run_case(bases["A"], case, sections, "A_100")
-    size = cfg.run_size(case, sections, n_modes=len(meta["modes"]))
+    size = guards.run_size(case, sections, n_modes=len(meta["modes"]))
     assert size.samples == len(run["t"]) == meta["n_steps"] // 7 + 1
     assert run["t"][-1] == pytest.approx(7 * (size.samples - 1) * sections["simulation"]["dt"])
     held = sum(a.size for a in run.values()) * 8
@@ -206,7 +206,7 @@ def test_declared_memory_covers_a_slow_run(tmp_path, config, bases):
     peak_mb = float(run.stdout.split()[-1])
     variants, _ = expand(config)
     case = {"model": "B", "speed_kmh": 20.0}
-    size = cfg.run_size(case, case_sections(config, variants, case), len(bases["B"]["freq"]))
+    size = guards.run_size(case, case_sections(config, variants, case), len(bases["B"]["freq"]))
     declared = timestep.job_memory_mb(size)
     assert peak_mb < declared < 4 * peak_mb
 

@@ -2,9 +2,9 @@
 executor, workflow/profiles/slurm) gives the same results as the local run.
 
 Opt-in (it installs Debian's slurm and munge and starts daemons, as root): set MAGLEV_SLURM=1;
-.ci/run does. "Same" means every number agrees to 1e-10 relative: the modal solve (ARPACK on
-OpenBLAS) is not bitwise repeatable even between two local runs (last-digit noise from
-alignment-dependent reductions), which ``test_two_local_runs_differ_only_in_rounding`` shows.
+.ci/run does. "Same" means every number agrees to 1e-10 relative: two local runs give the same
+bytes (tests/test_faults.py), but a SLURM job may see another CPU set, so OpenBLAS may split
+ARPACK's reductions over another number of threads.
 """
 
 import json
@@ -101,12 +101,6 @@ def local_results(tmp_path_factory):
     path = scratch(tmp_path_factory.mktemp("runs") / "local")
     run(path, "local")
     return numbers(path)
-
-
-def test_two_local_runs_differ_only_in_rounding(tmp_path, local_results):
-    path = scratch(tmp_path / "local_again")
-    run(path, "local")
-    assert_same(local_results, numbers(path))
 
 
 def test_sweep_through_slurm_matches_local(cluster, tmp_path, local_results):

@@ -41,15 +41,8 @@ def test_dry_run_lists_every_rule(workdir):
         assert rule in run.stdout
 
 
-def test_smoke_run_of_modal_rules(workdir):
-    run = snakemake(
-        workdir,
-        "results/tables/table2.csv",
-        "results/tables/modes_A.csv",
-        "--configfile",
-        "workflow/config/smoke.yaml",
-    )
-    assert run.returncode == 0, run.stderr
+def test_smoke_run_of_modal_rules(smoke_run):
+    workdir = smoke_run
     modes = (workdir / "results/tables/modes_A.csv").read_text().splitlines()
     assert modes[0].startswith("mode,freq_hz,kind,wavelength_m")
     assert any(",local," in line for line in modes)
@@ -59,19 +52,12 @@ def test_smoke_run_of_modal_rules(workdir):
     assert (workdir / "results/benchmarks/modal/A.tsv").exists()
 
 
-def test_smoke_run_of_simulate(workdir):
+def test_smoke_run_of_simulate(smoke_run):
     import numpy as np
 
     from maglev_bridge.io import load_npz
 
-    run = snakemake(
-        workdir,
-        "results/sim/A_100.npz",
-        "results/sim/A_100_L7.2.npz",
-        "--configfile",
-        "workflow/config/smoke.yaml",
-    )
-    assert run.returncode == 0, run.stderr
+    workdir = smoke_run
     r, meta = load_npz(workdir / "results/sim/A_100.npz")
     n_t = len(r["t"])
     for key in ("bridge_disp", "bridge_acc", "rail_disp", "rail_acc"):

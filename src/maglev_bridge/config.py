@@ -8,7 +8,6 @@ per problem.
 from __future__ import annotations
 
 import functools
-import math
 from pathlib import Path
 from typing import Any
 
@@ -101,147 +100,11 @@ def _case_messages(config: dict[str, Any]) -> list[str]:
     """Problems of the expanded variants and cases, each naming its key: dangling references,
     span-dependent geometry that does not fit the span, duplicates, a time step that cannot
     resolve the run, histories that would not fit in ``simulation.memory_limit``."""
+    from .guards import problems
     from .studies import expand
 
     variants, cases = expand(config)
-    messages = _references(config, variants, cases)
-    return messages or (
-        _geometry_messages(config, variants)
-        + _vehicle_messages(config, variants)
-        + _duplicate_messages(config, variants, cases)
-        + _run_size_messages(config, variants, cases)
-    )
-
-
-def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
-    """Every variant's train and controller must build (a positive levitation stiffness) and
-    levitate stably on a rigid guideway (``stability.poles``, no bridge mode): unstable gains
-    are refused before any job; the coupled check with the bridge modes follows in the run."""
-    import json
-
-    from .control import build_controller
-    from .stability import poles, state_matrix
-    from .studies import variant_sections
-    from .train import build_train
-
-    out, seen = [], set()
-    for name in variants:
-        s = variant_sections(config, variants, name)
-        vehicle = {k: s[k] for k in ("train", "electromagnet", "controller")}
-        key = json.dumps(vehicle, sort_keys=True)
-        if key in seen:
-            continue
-        seen.add(key)
-        where = "controller" if name in ("A", "B") else f"variants.{name}"
-        try:
-            train = build_train(s["train"])
-            ctrl = build_controller(s["electromagnet"], s["controller"], train.static_force)
-        except ValueError as e:
-            out.append(f"config key '{where}': {e}")
-            continue
-        p = poles(state_matrix(train, ctrl))
-        if not p.stable:
-            out.append(
-                f"config key '{where}': the train levitates unstably on a rigid guideway with "
-                f"these gains (a pole with real part {p.max_real:+.3g} 1/s; least-damped "
-                f"oscillation {p.freq:.2f} Hz at {100 * p.zeta:.2f} %): check controller.kp, "
-                "kv, ka, ki and controller.observer"
-            )
-    return out
-
-
-def _where(config: dict[str, Any], variant: str, section: str, key: str) -> str:
-    """The config key a user edits for ``section.key`` of a variant."""
-    own = config.get("variants", {}).get(variant, {}).get(section, {})
-    return f"variants.{variant}.{section}.{key}" if key in own else f"{section}.{key}"
-
-
-def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
-    """Geometry that depends on the span, checked for every variant (``fe.bridge.geometry``)."""
-    from .fe.bridge import geometry_problems
-    from .studies import variant_sections
-
-    out = []
-    for name in variants:
-        s = variant_sections(config, variants, name)
-        out += [
-            f"config key '{_where(config, name, section, key)}'"
-            + (f" (variant {name})" if name not in ("A", "B") else "")
-            + f": {text}"
-            for section, key, text in geometry_problems(s["bridge"], s["track"], s["base"])
-        ]
-    return list(dict.fromkeys(out))
-
-
-def _duplicate_messages(
-    config: dict[str, Any], variants: dict[str, dict], cases: dict[str, dict]
-) -> list[str]:
-    """A variant or case of the config's own sections that runs exactly what another one runs
-    under another name would be computed twice and could be read as a different result."""
-    import json
-
-    from .studies import variant_sections
-
-    def fingerprint(obj: Any) -> str:
-        return json.dumps(obj, sort_keys=True, default=str)
-
-    out = []
-    seen: dict[str, str] = {}
-    for name in variants:
-        key = fingerprint(variant_sections(config, variants, name))
-        if key in seen and name in config.get("variants", {}):
-            out.append(
-                f"config key 'variants.{name}': builds the same model as variant "
-                f"{seen[key]!r} (same base and sections); remove one or change it"
-            )
-        seen.setdefault(key, name)
-    seen = {}
-    for name, case in cases.items():
-        key = fingerprint(case)
-        if key in seen and name in config.get("cases", {}):
-            out.append(
-                f"config key 'cases.{name}': runs the same as case {seen[key]!r} (same model "
-                "and parameters); remove one or change it"
-            )
-        seen.setdefault(key, name)
-    return out
-
-
-def _run_size_messages(
-    config: dict[str, Any], variants: dict[str, dict], cases: dict[str, dict]
-) -> list[str]:
-    """The time-step guard of every case (``timestep.case_messages``) and the smallest memory
-    its histories need (no bridge mode counted), against ``simulation.memory_limit``."""
-    from . import timestep
-    from .studies import case_sections
-
-    out = timestep.case_messages(config, cases)
-    limit = config["simulation"]["memory_limit"]
-    for name, case in cases.items():
-        size = run_size(case, case_sections(config, variants, case), n_modes=0)
-        if size.bytes > limit:
-            fit = math.ceil(size.stride * size.bytes / limit)
-            out.append(
-                f"config key 'cases.{name}': its histories need at least {size.bytes / 1e9:.2f}"
-                f" GB ({size.steps:,} steps, stored every {size.stride}; bridge modes not "
-                f"counted), above simulation.memory_limit = {limit / 1e9:g} GB: set "
-                f"cases.{name}.output_stride to {fit} or more, or raise the limit"
-            )
-    return out
-
-
-def run_size(case: dict[str, Any], sections: dict[str, dict[str, Any]], n_modes: int):
-    """``timestep.RunSize`` of one case with ``n_modes`` bridge modes."""
-    from . import timestep
-    from .train import build_train
-
-    sim = sections["simulation"] | {k: case[k] for k in ("dt", "output_stride") if k in case}
-    if case.get("irregularity_seed") is not None:
-        sim = sim | {"approach": sections["irregularity"]["approach"]}
-    train = build_train(sections["train"])
-    speed = case["speed_kmh"] / 3.6
-    steps = timestep.n_steps(sections["bridge"]["span"], train.length, speed, sim)
-    return timestep.RunSize(steps, sim["output_stride"], n_modes, train.n_points, train.n_modules)
+    return _references(config, variants, cases) or problems(config, variants, cases)
 
 
 def _references(

@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))  # the package, also without install
-from maglev_bridge.config import run_size, validate as validate_config
+from maglev_bridge.config import validate as validate_config
+from maglev_bridge.guards import run_size
 from maglev_bridge.timestep import job_memory_mb
 from maglev_bridge.studies import case_sections as _case_sections, expand as expand_studies
 from maglev_bridge.studies import identified_name, variant_sections
