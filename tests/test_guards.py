@@ -100,6 +100,11 @@ BAD = {
         "variants: {A_ki: {base: A, controller: {ki: 1.0e+5}}}",
         "config key 'variants.A_ki': the train levitates unstably on a rigid guideway",
     ),
+    "unknown range beyond the time-step guard": (
+        "identification: {unknowns: {observer_omega: {range: [314.16, 5000.0]}}}",
+        "config key 'identification.unknowns.observer_omega': value 5000.0 at "
+        "controller.observer.omega: config key 'simulation.dt'",
+    ),
     "speed below the schema": (
         "cases: {A_0: {model: A, speed_kmh: 0.5}}",
         "config key 'cases.A_0.speed_kmh': 0.5 is less than the minimum of 1",

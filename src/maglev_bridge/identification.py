@@ -21,7 +21,7 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.stats import qmc
 
-from . import compare
+from . import compare, timestep
 from .config import SCHEMA, schema_messages
 
 log = logging.getLogger("maglev_bridge")
@@ -87,8 +87,8 @@ def apply(config: dict[str, Any], sample: dict[str, Any], spec: list[Unknown]) -
 def check(config: dict[str, Any], schema_path: Any = None) -> list[str]:
     """Problems of the ``identification`` section, each naming its key: an unknown whose key is
     not a config value, a range with min >= max, a range end or choice that the config schema
-    refuses at that key (a negative damping, a load model that does not exist), a fit row that
-    is not a reported id."""
+    or the time-step guard refuses at that key (a negative damping, a load model that does not
+    exist, an observer too fast for dt), a fit row that is not a reported id."""
     ident = config.get("identification")
     if not ident:
         return []
@@ -110,6 +110,9 @@ def check(config: dict[str, Any], schema_path: Any = None) -> list[str]:
                 problems.append(f"config key '{where}.key': {u['key']!r} is not a config value")
                 break
             detail = "; ".join(schema_messages(trial, schema_path or SCHEMA))
+            if not detail:  # a sample there must pass the time-step guard too
+                probe = {"probe": {"model": "A", "speed_kmh": ident["speed_kmh"]}}
+                detail = "; ".join(timestep.case_messages(trial, probe))
             if detail:
                 problems.append(f"config key '{where}': value {v!r} at {u['key']}: {detail}")
     known = {row for row in compare.MEASURES}
