@@ -37,8 +37,7 @@ def _where(config: dict[str, Any], variant: str, section: str, key: str) -> str:
 
 
 def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
-    """Geometry that depends on the span, checked for every variant (``fe.bridge.geometry``)."""
-
+    """Span-dependent geometry of every variant (``fe.bridge.geometry_problems``)."""
     out = []
     for name in variants:
         s = variant_sections(config, variants, name)
@@ -87,7 +86,6 @@ def _run_size_messages(
 ) -> list[str]:
     """The time-step guard of every case (``timestep.case_messages``) and the smallest memory
     its histories need (no bridge mode counted), against ``simulation.memory_limit``."""
-
     out = timestep.case_messages(config, cases)
     limit = config["simulation"]["memory_limit"]
     for name, case in cases.items():
