@@ -83,9 +83,9 @@ BAD_RUNS = {
         "case A_100: the linearised coupled system is unstable",
     ),
     "histories above the memory limit": (
-        "simulation: {memory_limit: 1.0e+9}\ncases: {A_1: {model: A, speed_kmh: 1.0}}\n",
+        "simulation: {memory_limit: 2.2e+9}\ncases: {A_1: {model: A, speed_kmh: 1.0}}\n",
         "results/sim/A_1.npz",
-        "case A_1: its histories need 1.",
+        "case A_1: its histories need 2.",
     ),
 }
 

@@ -86,10 +86,12 @@ def _run_size_messages(
 ) -> list[str]:
     """The time-step guard of every case (``timestep.case_messages``) and the smallest memory
     its histories need (no bridge mode counted), against ``simulation.memory_limit``."""
-    out = timestep.case_messages(config, cases)
+    sections = {name: case_sections(config, variants, case) for name, case in cases.items()}
+    observers = {name: s["controller"]["observer"]["omega"] for name, s in sections.items()}
+    out = timestep.case_messages(config, cases, observers)
     limit = config["simulation"]["memory_limit"]
     for name, case in cases.items():
-        size = run_size(case, case_sections(config, variants, case), n_modes=0)
+        size = run_size(case, sections[name], n_modes=0)
         if size.bytes > limit:
             fit = math.ceil(size.stride * size.bytes / limit)
             out.append(

@@ -76,18 +76,21 @@ def check(dt: float, key: str, bounds: list[Limit]) -> list[str]:
     ]
 
 
-def case_messages(config: dict[str, Any], cases: dict[str, dict]) -> list[str]:
+def case_messages(
+    config: dict[str, Any], cases: dict[str, dict], observers: dict[str, float] | None = None
+) -> list[str]:
     """Config-time dt check of every case (before any job runs): the highest kept mode is
-    taken as the case's or the basis's cut-off frequency, the observer of the base config (a
-    variant's observer is checked again in the run)."""
+    taken as the case's or the basis's cut-off frequency; ``observers`` maps a case to its
+    variant's observer bandwidth [rad/s] (default: the base config's)."""
     sim, guard = config["simulation"], config["simulation"]["dt_guard"]
     out: list[str] = []
     for name, case in cases.items():
         f_top = min(config["modal"]["f_max"], case.get("f_max", math.inf))
         stride = case.get("output_stride", sim["output_stride"])
+        omega = (observers or {}).get(name, config["controller"]["observer"]["omega"])
         bounds = [
             mode_limit(f_top, guard),
-            observer_limit(config["controller"]["observer"]["omega"], guard),
+            observer_limit(omega, guard),
             output_limit(config["metrics"]["lowpass"], stride, guard),
         ]
         key = f"cases.{name}.dt" if "dt" in case else "simulation.dt"

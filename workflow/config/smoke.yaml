@@ -1,10 +1,12 @@
 # Smoke configuration for tests and CI: merged over config.yaml (snakemake --configfile).
 # Same models and cases; a lower modal cut-off and a coarser time step so every stage runs in
-# seconds. Not for results: dt = 5e-4 s is off by up to 20 % on 80 Hz accelerations (README).
+# seconds. Not for results: dt = 2.5e-4 s is off by up to 6 % on 80 Hz accelerations (README).
+# It is the coarsest step the time-step guard accepts with the identified 1137 rad/s observer
+# and the identification's observer range up to 1256.6 rad/s (limit 0.346 / omega).
 modal:
   f_max: 110.0                  # Hz; smoke only
 simulation:
-  dt: 5.0e-4                    # s; smoke only
+  dt: 2.5e-4                    # s; smoke only
 cases:
   A_100: {model: A, speed_kmh: 100.0}
   B_100: {model: B, speed_kmh: 100.0}
