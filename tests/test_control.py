@@ -90,3 +90,52 @@ def test_train_settles_to_rated_gap_after_leaving(config, vehicle, tracks):
     assert np.abs(r["gap"][:, -1] - ctrl.c0).max() < 1e-3 * np.abs(r["gap"] - ctrl.c0).max()
     assert r["force"][:, -1] == pytest.approx(train.static_force, rel=1e-6)
     assert r["current"][:, -1] == pytest.approx(ctrl.i0, rel=1e-5)
+
+
+def test_compiled_current_and_force_laws_give_the_linearised_gains(module):
+    """The laws the coupled loop calls (control.coil_current, magnet.magnet_force), differenced
+    at the operating point, give the hand linearisation df/dc = (2 F0 / i0) kp - 2 F0 / c0 and
+    df/dv_hat = (2 F0 / i0) kv (Controller.force_gains)."""
+    from maglev_bridge.control import coil_current
+
+    _, ctrl = module
+    c = ctrl
+
+    def force(gap, v_hat):
+        i = coil_current(gap, v_hat, 0.0, 0.0, c.i0, c.kp, c.kv, c.ka, c.ki, c.c0)
+        return magnet_force(i, gap, c.k_m)
+
+    assert force(c.c0, 0.0) == pytest.approx(c.f0, rel=1e-12)
+    h = 1e-7
+    gains = c.force_gains()
+    assert (force(c.c0 + h, 0.0) - force(c.c0 - h, 0.0)) / (2 * h) == pytest.approx(
+        gains["gap"], rel=1e-6
+    )
+    assert (force(c.c0, h) - force(c.c0, -h)) / (2 * h) == pytest.approx(gains["v_hat"], rel=1e-6)
+
+
+@pytest.mark.parametrize("f", [5.0, 50.0])
+def test_compiled_observer_step_follows_eq5(module, f):
+    """The trapezoidal observer step the loop calls (observer_free / observer_update), driven by
+    a gap c = sin(w t) with no acceleration, settles to the closed form of eq. (5):
+    V_hat / C = h2 i w / (h2 - w^2 + i h1 w), to the bilinear map's (w dt)^2 / 12."""
+    from maglev_bridge.control import observer_free, observer_update
+
+    _, ctrl = module
+    dt, w = 1.25e-4, 2 * np.pi * f
+    P, Q = ctrl.observer_step(dt)
+    t = np.arange(int(2.0 / dt)) * dt
+    gap = np.sin(w * t)
+    c_hat, v_hat = 0.0, 0.0
+    v = np.empty_like(t)
+    for n in range(1, len(t)):
+        c_free, v_free = observer_free(P, Q, c_hat, v_hat, gap[n - 1], 0.0)
+        c_hat = observer_update(Q[0], c_free, gap[n], 0.0)
+        v_hat = observer_update(Q[1], v_free, gap[n], 0.0)
+        v[n] = v_hat
+    exact = ctrl.h2 * 1j * w / (ctrl.h2 - w**2 + 1j * ctrl.h1 * w)
+    late = t > 1.0  # the observer's transient (50 Hz, zeta 0.7) has died out
+    fitted = np.linalg.lstsq(
+        np.column_stack([np.sin(w * t[late]), np.cos(w * t[late])]), v[late], rcond=None
+    )[0]
+    assert complex(fitted[0], fitted[1]) == pytest.approx(exact, rel=(w * dt) ** 2 / 12 + 1e-4)

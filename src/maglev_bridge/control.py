@@ -7,9 +7,10 @@ with c the measured gap, a ~ -z_magnet'' the magnet accelerometer, h1 = 2 zeta_o
 h2 = omega_o^2: a second-order complementary observer, V_hat(s) = [h2 s C + (s + h1) A] /
 (s^2 + h1 s + h2) (5), which gives the gap velocity below omega_o and the inertial (sky-hook)
 velocity above it. The coil is current-driven (ideal amplifier): eq. (6) uses i(t) directly.
-Eq. (3) is evaluated inside the coupled time loop (``coupling``), with the gains and the
-operating point held here. The observer ODE is advanced with the trapezoidal rule, the
-first-order twin of Newmark's average-acceleration rule (A-stable, second order).
+The compiled laws ``coil_current`` (eq. 3) and ``observer_free`` / ``observer_update`` (the
+trapezoidal step of eq. 4, the first-order twin of Newmark's average-acceleration rule: A-stable,
+second order) are what the coupled time loop (``coupling``) calls per force point; the gains and
+the operating point are held in ``Controller``.
 """
 
 from __future__ import annotations
@@ -18,8 +19,32 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from .magnet import force_constant, linear_coefficients, rated_current
+
+
+@njit(cache=True)
+def coil_current(gap, v_hat, acc, integral, i0, kp, kv, ka, ki, c0):
+    """Eq. (3): i = i0 + kp (c - c0) + kv v_hat + ka a + ki s [A]."""
+    return i0 + kp * (gap - c0) + kv * v_hat + ka * acc + ki * integral
+
+
+@njit(cache=True)
+def observer_free(P, Q, c_hat, v_hat, gap, acc):
+    """The part of the trapezoidal observer step x1 = P x0 + Q (y0 + y1) known before the new
+    measurement: (P x0 + Q y0) for x = (c_hat, v_hat), y = (gap, acc)."""
+    c_free = P[0, 0] * c_hat + P[0, 1] * v_hat + Q[0, 0] * gap + Q[0, 1] * acc
+    v_free = P[1, 0] * c_hat + P[1, 1] * v_hat + Q[1, 0] * gap + Q[1, 1] * acc
+    return c_free, v_free
+
+
+@njit(cache=True)
+def observer_update(q_row, free, gap, acc):
+    """One state of the observer step completed with the new measurement: free + q_row . y1,
+    with ``q_row`` the row of Q and ``free`` the part from ``observer_free`` (row 0 c_hat,
+    row 1 v_hat)."""
+    return free + q_row[0] * gap + q_row[1] * acc
 
 
 @dataclass(frozen=True)

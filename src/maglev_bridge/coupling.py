@@ -27,7 +27,8 @@ from numba import njit
 from tqdm import tqdm
 
 from . import timestep
-from .control import Controller
+from .control import Controller, coil_current, observer_free, observer_update
+from .magnet import magnet_force
 from .modal import line_shape, loaded_line, shape_table
 from .newmark import Newmark, correct, predict
 from .train import Train
@@ -208,8 +209,7 @@ def _advance(
         up, udp = predict(u, ud, udd, dt, beta, gamma)
         udd_free = -(udp @ C_v.T + up @ K_v.T) @ inv_v.T
         uz_free = up + bdt2 * udd_free
-        obs_c = P_obs[0, 0] * obs[0] + P_obs[0, 1] * obs[1] + Q_obs[0, 0] * gap + Q_obs[0, 1] * acc
-        obs_v = P_obs[1, 0] * obs[0] + P_obs[1, 1] * obs[1] + Q_obs[1, 0] * gap + Q_obs[1, 1] * acc
+        obs_c, obs_v = observer_free(P_obs, Q_obs, obs[0], obs[1], gap, acc)
         for j in range(n_pts):
             guess[j] = 2.0 * f[j] - f_prev[j]  # linear extrapolation
         status, err, it = 1, 0.0, 0
@@ -243,10 +243,10 @@ def _advance(
                 zm = uz_free[mod, 1] + uz_free[mod, 2] * xo[p] + bdt2 * am_f[j]
                 c[j] = c0 + wr + irr_n[j] - zm
                 a_meas[j] = -am
-                v_hat[j] = obs_v[j] + Q_obs[1, 0] * c[j] + Q_obs[1, 1] * a_meas[j]
+                v_hat[j] = observer_update(Q_obs[1], obs_v[j], c[j], a_meas[j])
                 s[j] = integral[j] + 0.5 * dt * (gap[j] - c0 + c[j] - c0)
-                cur[j] = i0 + kp * (c[j] - c0) + kv * v_hat[j] + ka * a_meas[j] + ki * s[j]
-                f_new[j] = km * (cur[j] / c[j]) ** 2
+                cur[j] = coil_current(c[j], v_hat[j], a_meas[j], s[j], i0, kp, kv, ka, ki, c0)
+                f_new[j] = magnet_force(cur[j], c[j], km)
                 err = max(err, abs(f_new[j] - guess[j]))
             if err < tol:
                 status = 0
@@ -263,8 +263,8 @@ def _advance(
         q[:], qd[:] = correct(qp, qdp, qdd, dt, beta, gamma)
         udd[:] = udd_free + acc_f
         u[:], ud[:] = correct(up, udp, udd, dt, beta, gamma)
-        obs[0] = obs_c + Q_obs[0, 0] * c + Q_obs[0, 1] * a_meas
-        obs[1] = obs_v + Q_obs[1, 0] * c + Q_obs[1, 1] * a_meas
+        obs[0] = observer_update(Q_obs[0], obs_c, c, a_meas)
+        obs[1] = observer_update(Q_obs[1], obs_v, c, a_meas)
         gap[:], acc[:], integral[:] = c, a_meas, s
         if n % stride == 0:
             h = n // stride

@@ -9,6 +9,7 @@ df = (2 F0 / i0) di - (2 F0 / c0) dc.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 MU0 = 4e-7 * np.pi  # H/m
 
@@ -18,8 +19,10 @@ def force_constant(turns: float, pole_area: float, magnets: int = 1) -> float:
     return magnets * MU0 * turns**2 * pole_area / 4.0
 
 
-def magnet_force(current: np.ndarray, gap: np.ndarray, k_m: float) -> np.ndarray:
-    """Attractive force [N] at coil current [A] and air gap [m]."""
+@njit(cache=True)
+def magnet_force(current, gap, k_m):
+    """Attractive force [N] at coil current [A] and air gap [m] (eq. 6); compiled, called by the
+    coupled loop (``coupling``) per force point."""
     return k_m * (current / gap) ** 2
 
 

@@ -12,7 +12,8 @@ IDENT_CONFIG["identification"] = {k: v for k, v in IDENT.items() if k != "identi
 RUN_CODE = ["src/maglev_bridge/identification.py", "src/maglev_bridge/runner.py",
             "src/maglev_bridge/coupling.py", "src/maglev_bridge/modal.py",
             "src/maglev_bridge/metrics.py", "src/maglev_bridge/compare.py",
-            "src/maglev_bridge/timestep.py"]
+            "src/maglev_bridge/timestep.py", "src/maglev_bridge/control.py",
+            "src/maglev_bridge/magnet.py"]
 IDENT_CODE = RUN_CODE + ["src/maglev_bridge/pipeline/identification.py"]
 
 

@@ -11,6 +11,7 @@ rule simulate:
             "src/maglev_bridge/runner.py",
             "src/maglev_bridge/modal.py",
             "src/maglev_bridge/control.py",
+            "src/maglev_bridge/magnet.py",
             "src/maglev_bridge/train.py",
             "src/maglev_bridge/timestep.py",
         ],
