@@ -301,3 +301,7 @@ def test_result_files_fail_with_path_and_rule(tmp_path):
     js.write_text('{"a": 1,')
     with pytest.raises(io.InputFileError, match=r"A_100\.json: truncated .*rule `metrics`"):
         io.load_json(js)
+    assert io.producer("results/identification/design/3.csv") == "identification_design"
+    assert io.producer("results/identification/fit.csv") == "identify"
+    assert io.producer("results/studies/convergence.csv") == "convergence"
+    assert io.producer("results/metrics/modal.json") == "modal_summary"

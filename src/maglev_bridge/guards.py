@@ -7,7 +7,6 @@ config key a user edits.
 from __future__ import annotations
 
 import json
-import math
 from typing import Any
 
 from . import timestep
@@ -92,20 +91,15 @@ def _run_size_messages(
     limit = config["simulation"]["memory_limit"]
     for name, case in cases.items():
         size = run_size(case, sections[name], n_modes=0)
-        if size.bytes > limit:
-            fit = math.ceil(size.stride * size.bytes / limit)
-            out.append(
-                f"config key 'cases.{name}': its histories need at least {size.bytes / 1e9:.2f}"
-                f" GB ({size.steps:,} steps, stored every {size.stride}; bridge modes not "
-                f"counted), above simulation.memory_limit = {limit / 1e9:g} GB: set "
-                f"cases.{name}.output_stride to {fit} or more, or raise the limit"
-            )
+        too_big = timestep.memory_problem(name, size, limit, "at least ")
+        if too_big:
+            out.append(f"config key 'cases.{name}': {too_big} (bridge modes not yet counted)")
     return out
 
 
 def run_size(case: dict[str, Any], sections: dict[str, dict[str, Any]], n_modes: int):
-    """``timestep.RunSize`` of one case with ``n_modes`` bridge modes."""
-
+    """``timestep.RunSize`` of one case with ``n_modes`` bridge modes (without the lead-in of a
+    continuous rail, which the run adds and checks exactly)."""
     sim = sections["simulation"] | {k: case[k] for k in ("dt", "output_stride") if k in case}
     if case.get("irregularity_seed") is not None:
         sim = sim | {"approach": sections["irregularity"]["approach"]}

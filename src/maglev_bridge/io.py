@@ -28,7 +28,9 @@ PRODUCERS = {  # result path pattern -> the rule that writes it
     r"results/metrics/modal\.json$": "modal_summary",
     r"results/metrics/local_modes\.json$": "local_study",
     r"results/metrics/[^/]+\.json$": "metrics",
+    r"results/identification/design/[^/]+$": "identification_design",
     r"results/identification/[^/]+$": "identify",
+    r"results/studies/convergence\.csv$": "convergence",
     r"results/uq/batches/[^/]+$": "uq_batch",
     r"results/uq/[^/]+$": "uq",
 }

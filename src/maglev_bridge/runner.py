@@ -62,13 +62,9 @@ def _guard(name, case, sim, freq, sections, train) -> timestep.RunSize:
         raise timestep.TimeStepError(f"case {name}: " + "; ".join(problems))
     steps = timestep.n_steps(sections["bridge"]["span"], train.length, case["speed_kmh"] / 3.6, sim)
     size = timestep.RunSize(steps, sim["output_stride"], len(freq), train.n_points, train.n_modules)
-    if size.bytes > sim["memory_limit"]:
-        raise timestep.TimeStepError(
-            f"case {name}: its histories need {size.bytes / 1e9:.2f} GB ({size.samples:,} "
-            f"samples x {size.channels} channels x 8 B), above simulation.memory_limit = "
-            f"{sim['memory_limit'] / 1e9:g} GB: set cases.{name}.output_stride to "
-            f"{int(np.ceil(size.stride * size.bytes / sim['memory_limit']))} or more"
-        )
+    too_big = timestep.memory_problem(name, size, sim["memory_limit"])
+    if too_big:
+        raise timestep.TimeStepError(f"case {name}: {too_big}")
     return size
 
 

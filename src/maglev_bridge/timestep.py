@@ -158,6 +158,19 @@ def n_steps(span: float, train_length: float, speed: float, sim: dict[str, Any])
     return int(math.ceil((t_cross + sim["free_vibration"]) / sim["dt"]))
 
 
+def memory_problem(case: str, size: RunSize, limit: float, what: str = "") -> str | None:
+    """The refusal of a run whose histories exceed ``limit`` [bytes]: its size and the
+    ``output_stride`` that fits; None when it fits. ``what`` qualifies the size (a bound)."""
+    if size.bytes <= limit:
+        return None
+    fit = math.ceil(size.stride * size.bytes / limit)
+    return (
+        f"its histories need {what}{size.bytes / 1e9:.2f} GB ({size.samples:,} "
+        f"samples x {size.channels} channels x 8 B), above simulation.memory_limit = "
+        f"{limit / 1e9:g} GB: set cases.{case}.output_stride to {fit} or more, or raise the limit"
+    )
+
+
 def job_memory_mb(size: RunSize) -> int:
     """Memory [MB] a ``simulate`` job declares: measured peak RSS of the stage (run, float32
     copies, compressed save) was 381 MB with 81 MB of histories and 1165 MB with 613 MB (model A
