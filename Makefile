@@ -28,4 +28,4 @@ clean:
 	rm -rf results/* .snakemake
 
 bench: $(BIN)/.installed            ## time modal extraction and one coupled run per model
-	$(BIN)/python -m maglev_bridge.benchmark
+	$(BIN)/python -m maglev_bridge.pipeline.benchmark

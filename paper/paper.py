@@ -23,7 +23,7 @@ import pandas as pd
 import yaml
 from IPython.display import HTML, Image, Markdown, display
 
-from maglev_bridge import io
+from maglev_bridge.pipeline import io
 
 ROOT = Path.cwd()
 RES = ROOT / "results"
@@ -280,7 +280,7 @@ if (studies_dir / "speed_sweep.csv").exists():
     a = sweep[sweep["model"] == "A"].set_index("speed_kmh")
     b = sweep[sweep["model"] == "B"].set_index("speed_kmh")
     worst = a["rail_acc80_max"].idxmax()
-    from maglev_bridge.studies import resonance_speeds
+    from maglev_bridge.analysis.studies import resonance_speeds
 
     marks = resonance_speeds(modal["f1_A"], cfg["train"]["module_pitch"],
                              float(pd.Series([v["freq"] for v in modal["local"].values()]).median()),
@@ -375,7 +375,7 @@ if ident_path.exists():
         "(paper 0.147 and 1.225): spreading each force over 0.7-0.8 m filters out rail-bed "
         "passing (harmonic k of v/1.2 m by sinc(π k l_s / 1.2 m)), so the paper's 80 Hz values "
         "need point forces, as eq. (7) is printed."))
-    from maglev_bridge.signals import amplitude_spectrum, band_peak, lowpass
+    from maglev_bridge.analysis.signals import amplitude_spectrum, band_peak, lowpass
 
     run_id, meta_id = io.load_npz(RES / f"sim/{cfg['paper']['cases']['A'].replace('A', 'A_id', 1)}.npz")
     dt_id = float(run_id["t"][1] - run_id["t"][0])

@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse.linalg as sla
 
-from maglev_bridge.fe.assembly import Mesh, assemble, expand, free_dofs, reduce
-from maglev_bridge.fe.elements import Section
-from maglev_bridge.modal import solve_modes
+from maglev_bridge.structure.assembly import Mesh, assemble, expand, free_dofs, reduce
+from maglev_bridge.structure.elements import Section
+from maglev_bridge.structure.modes import solve_modes
 
 # A steel-like rectangular beam 0.2 m wide x 0.4 m deep (Timoshenko effects visible at L/h ~ 10).
 E, NU, RHO = 2.1e11, 0.3, 7850.0

@@ -8,9 +8,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from maglev_bridge import config as cfg
-from maglev_bridge.fe.bridge import build_mesh
-from maglev_bridge.modal import extract
+from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.structure.bridge import build_mesh
+from maglev_bridge.structure.modes import extract
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "workflow" / "config" / "config.yaml"
@@ -38,8 +38,8 @@ def bases(config):
 @pytest.fixture(scope="session")
 def vehicle(config):
     """Train and controller of the default config."""
-    from maglev_bridge.control import build_controller
-    from maglev_bridge.train import build_train
+    from maglev_bridge.vehicle.control import build_controller
+    from maglev_bridge.vehicle.train import build_train
 
     train = build_train(config["train"])
     return train, build_controller(
@@ -52,7 +52,7 @@ def tracks(config, bases, vehicle):
     """Modal track-bridges of models A and B with every mode of the default basis."""
     import numpy as np
 
-    from maglev_bridge.coupling import modal_track
+    from maglev_bridge.structure.track import modal_track
 
     train, _ = vehicle
     return {
@@ -70,15 +70,22 @@ def tracks(config, bases, vehicle):
     }
 
 
-@pytest.fixture(scope="session")
-def default_runs(config, vehicle, tracks):
-    """The paper's two runs at 100 km/h on the default config (about 1 s each)."""
-    from maglev_bridge.coupling import simulate
+RUN_SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation")
 
-    train, ctrl = vehicle
+
+@pytest.fixture(scope="session")
+def sections(config):
+    """The config sections a coupled run of a base model reads (``runner.run_case``)."""
+    return {k: config[k] for k in RUN_SECTIONS}
+
+
+@pytest.fixture(scope="session")
+def default_runs(config, bases, sections):
+    """The paper's two runs at 100 km/h on the default config (about 1 s each)."""
+    from maglev_bridge.interaction.runner import run_case
+
     return {
-        m: simulate(tracks[m], train, ctrl, 100 / 3.6, config["simulation"], f"{m}_100")
-        for m in "AB"
+        m: run_case(bases[m], config["cases"][f"{m}_100"], sections, f"{m}_100")[0] for m in "AB"
     }
 
 

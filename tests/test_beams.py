@@ -17,7 +17,7 @@ from beams import (
     static_uz,
     timoshenko_ss_frequency,
 )
-from maglev_bridge.fe.assembly import Mesh
+from maglev_bridge.structure.assembly import Mesh
 
 L = 4.0  # m; L/h = 10, so shear and rotary inertia matter (~10 % on mode 5)
 

@@ -5,9 +5,9 @@ import copy
 import numpy as np
 import pytest
 
-from maglev_bridge import config as cfg
-from maglev_bridge.fe.assembly import assemble
-from maglev_bridge.fe.bridge import build_mesh
+from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.structure.assembly import assemble
+from maglev_bridge.structure.bridge import build_mesh
 
 
 @pytest.mark.parametrize("model,count", [("A", 744), ("B", 382)])
@@ -93,7 +93,7 @@ def test_continuous_rail_runs_on_over_rigid_approach_beds(config):
 def test_uniform_load_on_the_approach_rail_settles_by_q_s_over_k(config):
     """Far from its end and from the span, a uniformly loaded rail on equal beds deflects at
     every bed by q s / k (each bed carries q s): the approach beds are rigidly grounded."""
-    from maglev_bridge.fe.static import uniform_line_load
+    from maglev_bridge.structure.static import uniform_line_load
 
     track = continuous_track(config, 12.0)
     mesh = build_mesh(config["bridge"], track, "A")

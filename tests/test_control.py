@@ -4,14 +4,14 @@ hand formulas, and settling back to the rated gap after a disturbance."""
 import numpy as np
 import pytest
 
-from maglev_bridge.magnet import force_constant, magnet_force, rated_current
-from maglev_bridge.stability import modal_frequencies, poles, state_matrix
-from maglev_bridge.train import build_train
+from maglev_bridge.interaction.stability import modal_frequencies, poles, state_matrix
+from maglev_bridge.vehicle.magnet import force_constant, magnet_force, rated_current
+from maglev_bridge.vehicle.train import build_train
 
 
 def one_module(config, **changes):
     """One levitation module on a rigid guideway."""
-    from maglev_bridge.control import build_controller
+    from maglev_bridge.vehicle.control import build_controller
 
     train = build_train(dict(config["train"], n_vehicles=1, modules_per_vehicle=1, **changes))
     return train, build_controller(
@@ -82,7 +82,7 @@ def test_levitation_stiffness(module):
 
 def test_train_settles_to_rated_gap_after_leaving(config, vehicle, tracks):
     """After the bridge, on the rigid guideway, every magnet returns to c0 and f0."""
-    from maglev_bridge.coupling import simulate
+    from maglev_bridge.interaction.coupling import simulate
 
     train, ctrl = vehicle
     sim = dict(config["simulation"], dt=5e-4, free_vibration=5.0)  # slowest pole: -1.6 1/s
@@ -96,7 +96,7 @@ def test_compiled_current_and_force_laws_give_the_linearised_gains(module):
     """The laws the coupled loop calls (control.coil_current, magnet.magnet_force), differenced
     at the operating point, give the hand linearisation df/dc = (2 F0 / i0) kp - 2 F0 / c0 and
     df/dv_hat = (2 F0 / i0) kv (Controller.force_gains)."""
-    from maglev_bridge.control import coil_current
+    from maglev_bridge.vehicle.control import coil_current
 
     _, ctrl = module
     c = ctrl
@@ -119,7 +119,7 @@ def test_compiled_observer_step_follows_eq5(module, f):
     """The trapezoidal observer step the loop calls (observer_free / observer_update), driven by
     a gap c = sin(w t) with no acceleration, settles to the closed form of eq. (5):
     V_hat / C = h2 i w / (h2 - w^2 + i h1 w), to the bilinear map's (w dt)^2 / 12."""
-    from maglev_bridge.control import observer_free, observer_update
+    from maglev_bridge.vehicle.control import observer_free, observer_update
 
     _, ctrl = module
     dt, w = 1.25e-4, 2 * np.pi * f

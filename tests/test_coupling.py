@@ -6,11 +6,12 @@ import copy
 import numpy as np
 import pytest
 
-from maglev_bridge import signals
-from maglev_bridge.coupling import SimulationError, modal_track, simulate
-from maglev_bridge.fe.bridge import build_mesh
-from maglev_bridge.fe.static import uniform_line_load
-from maglev_bridge.modal import extract
+from maglev_bridge.analysis import signals
+from maglev_bridge.interaction.coupling import SimulationError, simulate
+from maglev_bridge.structure.bridge import build_mesh
+from maglev_bridge.structure.modes import extract
+from maglev_bridge.structure.static import uniform_line_load
+from maglev_bridge.structure.track import modal_track
 
 SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation")
 
@@ -150,7 +151,7 @@ def test_one_coupled_run_under_three_seconds(config, vehicle, tracks, default_ru
 
 def identified_case(config, model):
     """(sections, case) of the paper's run of ``model`` on the identified set."""
-    from maglev_bridge import identification as ident
+    from maglev_bridge.analysis import identification as ident
 
     spec = ident.unknowns(config["identification"]["unknowns"])
     cfg = ident.apply(config, config["identification"]["identified"], spec)
@@ -159,7 +160,7 @@ def identified_case(config, model):
 
 @pytest.fixture(scope="module")
 def identified_reference(config, bases):
-    from maglev_bridge.runner import run_case
+    from maglev_bridge.interaction.runner import run_case
 
     return {
         m: peak_80hz(
@@ -175,7 +176,7 @@ def identified_reference(config, bases):
 def test_identified_set_time_step_is_converged(config, bases, identified_reference, model):
     """The identified set (point loads, fastener dashpots): halving dt moves the 80 Hz peaks
     by < 2 %."""
-    from maglev_bridge.runner import run_case
+    from maglev_bridge.interaction.runner import run_case
 
     sections, case = identified_case(config, model)
     fine = dict(
@@ -189,7 +190,7 @@ def test_identified_set_time_step_is_converged(config, bases, identified_referen
 @pytest.mark.parametrize("model", [pytest.param("A", marks=CUTOFF_A), "B"])
 def test_identified_set_mode_cutoff_is_converged(config, identified_reference, model):
     """... and raising the cut-off to 250 Hz by < 2 %."""
-    from maglev_bridge.runner import run_case
+    from maglev_bridge.interaction.runner import run_case
 
     sections, case = identified_case(config, model)
     wide = extract(

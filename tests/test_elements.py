@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from beams import section
-from maglev_bridge.fe.assembly import Mesh, assemble
-from maglev_bridge.fe.elements import beam_global, beam_local, spring_uz
+from maglev_bridge.structure.assembly import Mesh, assemble
+from maglev_bridge.structure.elements import beam_global, beam_local, spring_uz
 
 
 @pytest.mark.parametrize("shear", [True, False])
@@ -80,7 +80,7 @@ def test_spring_acts_on_relative_uz_only():
 def test_timoshenko_mass_is_the_integral_of_its_shape_functions():
     """Consistent mass = integral of N^T N (translation) and Psi^T Psi (rotation) over the
     interdependent shape functions (Friedman & Kosmatka 1993, eqs. 21-22), by Gauss quadrature."""
-    from maglev_bridge.fe.elements import bending_matrices
+    from maglev_bridge.structure.elements import bending_matrices
 
     L, phi, EI, m, r = 0.37, 0.8, 1.0, 2.0, 0.3
     xi, w = np.polynomial.legendre.leggauss(8)

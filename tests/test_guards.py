@@ -12,10 +12,12 @@ import numpy as np
 import pytest
 import yaml
 
-from maglev_bridge import config as cfg
-from maglev_bridge import guards, io, modal, timestep
-from maglev_bridge.newmark import Newmark, integrate
-from maglev_bridge.studies import case_sections, expand, merge
+from maglev_bridge.interaction import timestep
+from maglev_bridge.interaction.newmark import Newmark, integrate
+from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline import guards, io
+from maglev_bridge.pipeline.cases import case_sections, expand, merge
+from maglev_bridge.structure import modes
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -147,7 +149,7 @@ def test_a_fine_variant_and_a_derived_span_pass(base):
 def test_history_size_is_the_runs_arrays(config, bases):
     """``RunSize.bytes`` equals the float64 histories a model-A run holds, stored at step 0 and
     every 7th step: n_steps // 7 + 1 samples, the last one at or before the end."""
-    from maglev_bridge.runner import run_case
+    from maglev_bridge.interaction.runner import run_case
 
     variants, cases = expand(config)
     case = cases["A_100"] | {"output_stride": 7}
@@ -161,7 +163,7 @@ def test_history_size_is_the_runs_arrays(config, bases):
 
 
 def test_decimated_histories_are_the_full_ones_subsampled(config, bases):
-    from maglev_bridge.runner import run_case
+    from maglev_bridge.interaction.runner import run_case
 
     variants, cases = expand(config)
     sections = case_sections(config, variants, cases["B_100"])
@@ -174,7 +176,7 @@ def test_decimated_histories_are_the_full_ones_subsampled(config, bases):
 def test_one_km_h_is_refused_with_the_size_it_needs(config, bases):
     """Model A at 1 km/h: 2.1e6 steps; with the 66 modes its histories need 5.9 GB, above the
     4 GB limit: refused before any step, with the size and the stride that would fit."""
-    from maglev_bridge.runner import run_case
+    from maglev_bridge.interaction.runner import run_case
 
     variants, _ = expand(config)
     case = {"model": "A", "speed_kmh": 1.0}
@@ -232,13 +234,13 @@ def test_modal_extraction_twice_gives_the_same_bytes(tmp_path, config):
 def test_modes_do_not_depend_on_the_start_vector(config, monkeypatch):
     """Another ARPACK start vector gives the same canonical basis: the degenerate pair is
     rotated to the same two modes, every sign is the same (to the solver's accuracy)."""
-    from maglev_bridge.fe.bridge import build_mesh
+    from maglev_bridge.structure.bridge import build_mesh
 
     mesh = build_mesh(config["bridge"], config["track"], "A")
-    one = modal.extract(mesh, 150.0, 0.5)
-    monkeypatch.setattr(modal, "START_SEED", 7)
-    two = modal.extract(mesh, 150.0, 0.5)
-    assert len(modal.degenerate_groups(one["freq"])) >= 1
+    one = modes.extract(mesh, 150.0, 0.5)
+    monkeypatch.setattr(modes, "START_SEED", 7)
+    two = modes.extract(mesh, 150.0, 0.5)
+    assert len(modes.degenerate_groups(one["freq"])) >= 1
     for key in ("phi_girder_uz", "phi_rail_uz", "spring_delta", "freq"):
         np.testing.assert_allclose(one[key], two[key], atol=1e-9, rtol=0)
 
@@ -250,13 +252,13 @@ def test_canonical_rotation_localises_a_degenerate_pair():
 
     angle = 0.7
     R = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
-    phi = modal.canonical_rotation(R, np.array([5.0, 5.0]), sp.eye(2), np.array([0.0, 1.0]))
+    phi = modes.canonical_rotation(R, np.array([5.0, 5.0]), sp.eye(2), np.array([0.0, 1.0]))
     np.testing.assert_allclose(np.abs(phi), np.eye(2), atol=1e-14)
-    assert modal.degenerate_groups(np.array([1.0, 2.0, 2.0 * (1 + 1e-12), 3.0]))[0].tolist() == [
+    assert modes.degenerate_groups(np.array([1.0, 2.0, 2.0 * (1 + 1e-12), 3.0]))[0].tolist() == [
         1,
         2,
     ]
-    assert modal.degenerate_groups(np.array([1.0, 1.0 + 1e-6])) == []
+    assert modes.degenerate_groups(np.array([1.0, 1.0 + 1e-6])) == []
 
 
 def test_inertia_count_matches_the_eigenvalues():
@@ -266,15 +268,15 @@ def test_inertia_count_matches_the_eigenvalues():
     Q, _ = np.linalg.qr(rng.standard_normal((12, 12)))
     w = np.array([-3.0, -0.5, *np.linspace(0.1, 9.0, 10)])
     A = sp.csc_matrix(Q @ np.diag(w) @ Q.T)
-    assert modal.negative_pivots(A) == 2
-    assert modal.negative_pivots(sp.csc_matrix(Q @ np.diag(np.abs(w)) @ Q.T)) == 0
+    assert modes.negative_pivots(A) == 2
+    assert modes.negative_pivots(sp.csc_matrix(Q @ np.diag(np.abs(w)) @ Q.T)) == 0
 
 
 def test_negative_stiffness_is_refused_naming_the_model(tmp_path, config):
     from maglev_bridge.pipeline.modal import modal_stage
 
     track = copy.deepcopy(config["track"]) | {"k_support": -6.0e7}
-    with pytest.raises(modal.ModalError, match="model A: the stiffness matrix is not positive"):
+    with pytest.raises(modes.ModalError, match="model A: the stiffness matrix is not positive"):
         modal_stage(config["bridge"], track, config["modal"], "A", tmp_path / "A.npz",
                     tmp_path / "modes.csv")  # fmt: skip
     assert not (tmp_path / "A.npz").exists()
@@ -304,4 +306,4 @@ def test_result_files_fail_with_path_and_rule(tmp_path):
     assert io.producer("results/identification/design/3.csv") == "identification_design"
     assert io.producer("results/identification/fit.csv") == "identify"
     assert io.producer("results/studies/convergence.csv") == "convergence"
-    assert io.producer("results/metrics/modal.json") == "modal_summary"
+    assert io.producer("results/metrics/modes.json") == "modal_summary"

@@ -11,9 +11,9 @@ import pandas as pd
 import pytest
 import yaml
 
-from maglev_bridge import config as cfg
-from maglev_bridge import identification as ident
-from maglev_bridge import uq
+from maglev_bridge.analysis import identification as ident
+from maglev_bridge.analysis import uq
+from maglev_bridge.pipeline import config as cfg
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -13,9 +13,9 @@ import pytest
 import scipy.linalg as sla
 
 from beams import line_mesh, section
-from maglev_bridge.coupling import modal_track
-from maglev_bridge.fe.assembly import Mesh, assemble, expand, free_dofs, reduce
-from maglev_bridge.modal import line_integral, line_shape, shape_table
+from maglev_bridge.structure.assembly import Mesh, assemble, expand, free_dofs, reduce
+from maglev_bridge.structure.shapes import line_integral, line_shape, shape_table
+from maglev_bridge.structure.track import modal_track
 
 MAGNET = 0.8  # m, the default l_s
 SPACING = 1.2  # m, rail-bed spacing s
@@ -240,9 +240,9 @@ def test_continuous_rail_run_starts_at_rest_before_the_rail(config, vehicle):
     """Entry edge of a continuous F-rail: the run starts with the nose before the rail's start
     (not on the approach rail, which would begin with an unloaded rail under the magnets), so
     the first steps stay at the rated force; the magnet-seen shapes are zero there."""
-    from maglev_bridge.fe.bridge import build_mesh
-    from maglev_bridge.modal import extract
-    from maglev_bridge.runner import run_case
+    from maglev_bridge.interaction.runner import run_case
+    from maglev_bridge.structure.bridge import build_mesh
+    from maglev_bridge.structure.modes import extract
 
     track = config["track"] | {"rail_ends": "continuous"}
     basis = extract(build_mesh(config["bridge"], track, "A"), 110.0, 0.5)

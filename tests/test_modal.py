@@ -5,8 +5,9 @@ import time
 import numpy as np
 import pytest
 
-from maglev_bridge.fe.bridge import build_mesh
-from maglev_bridge.modal import dominant_wavelength, extract
+from maglev_bridge.structure.bridge import build_mesh
+from maglev_bridge.structure.classify import dominant_wavelength
+from maglev_bridge.structure.modes import extract
 
 
 def test_dominant_wavelength_of_a_sampled_sine():

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from beams import E, line_mesh, section
-from maglev_bridge.coupling import modal_track
-from maglev_bridge.fe.assembly import assemble, expand, free_dofs, reduce
-from maglev_bridge.modal import solve_modes
-from maglev_bridge.newmark import Newmark, integrate
+from maglev_bridge.interaction.newmark import Newmark, integrate
+from maglev_bridge.structure.assembly import assemble, expand, free_dofs, reduce
+from maglev_bridge.structure.modes import solve_modes
+from maglev_bridge.structure.track import modal_track
 
 L, EI, MASS, FORCE = 25.0, 4.25e10, 5270.0, 1.0e5  # m, N m^2, kg/m, N: f1 = 7.0 Hz
 

@@ -4,7 +4,7 @@ conservation when undamped, second-order convergence."""
 import numpy as np
 import pytest
 
-from maglev_bridge.newmark import Newmark, integrate
+from maglev_bridge.interaction.newmark import Newmark, integrate
 
 M, K = 2.0, 800.0  # kg, N/m: omega = 20 rad/s
 OMEGA = np.sqrt(K / M)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from maglev_bridge import signals
+from maglev_bridge.analysis import signals
 
 
 def leading_force_spectrum(run, f0):

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import yaml
 
-from maglev_bridge.modal import select_by_wavelength
+from maglev_bridge.structure.classify import select_by_wavelength
 
 # the reasons are the report's (paper/differences.yaml), so test and report cannot disagree
 WHY = yaml.safe_load((Path(__file__).resolve().parents[1] / "paper/differences.yaml").read_text())

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from maglev_bridge import signals
+from maglev_bridge.analysis import signals
 
 DT = 1e-3
 

@@ -5,8 +5,10 @@ import copy
 import numpy as np
 import pytest
 
-from maglev_bridge import irregularity, studies
-from maglev_bridge.fe.bridge import build_mesh
+from maglev_bridge.analysis.studies import resonance_speeds
+from maglev_bridge.interaction import irregularity
+from maglev_bridge.pipeline import cases as studies
+from maglev_bridge.structure.bridge import build_mesh
 
 
 def test_expansion_names_variants_and_cases(config):
@@ -45,7 +47,7 @@ def test_spacing_off_the_girder_mesh_is_refused(config):
 
 
 def test_unknown_study_model_is_refused(config):
-    from maglev_bridge.config import ConfigError, validate
+    from maglev_bridge.pipeline.config import ConfigError, validate
 
     bad = copy.deepcopy(config)
     bad["studies"]["speed_sweep"]["models"] = ["C"]
@@ -84,16 +86,14 @@ def test_profile_is_zero_before_the_start_and_tapered(config):
 
 def test_resonance_speeds():
     """v = f lambda / k (eq. 10): f1 = 7 Hz at a 3.2 m pitch gives 80.6 km/h (k = 1)."""
-    marks = dict(
-        (label, v) for v, label in studies.resonance_speeds(7.0, 3.2, 69.4, 1.2, (40.0, 160.0))
-    )
+    marks = dict((label, v) for v, label in resonance_speeds(7.0, 3.2, 69.4, 1.2, (40.0, 160.0)))
     assert marks["f1 · pitch/1"] == pytest.approx(80.64)
     assert marks["f_loc · bed/3"] == pytest.approx(99.94, rel=1e-3)
     assert all(40.0 <= v <= 160.0 for v in marks.values())
 
 
 def test_user_variants_join_the_expansion_and_are_validated(config):
-    from maglev_bridge.config import ConfigError, validate
+    from maglev_bridge.pipeline.config import ConfigError, validate
 
     cfg = copy.deepcopy(config)
     cfg["variants"]["A_z3"] = {"base": "A", "bridge": {"damping": {"zeta": 0.03}}}

@@ -55,7 +55,7 @@ def test_smoke_run_of_modal_rules(smoke_run):
 def test_smoke_run_of_simulate(smoke_run):
     import numpy as np
 
-    from maglev_bridge.io import load_npz
+    from maglev_bridge.pipeline.io import load_npz
 
     workdir = smoke_run
     r, meta = load_npz(workdir / "results/sim/A_100.npz")

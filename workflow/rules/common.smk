@@ -7,12 +7,12 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))  # the package, also without install
-from maglev_bridge.config import validate as validate_config
-from maglev_bridge.guards import run_size
-from maglev_bridge.timestep import job_memory_mb
-from maglev_bridge.studies import case_sections as _case_sections, expand as expand_studies
-from maglev_bridge.studies import identified_name, variant_sections
-from maglev_bridge.studies import study_cases as _study_cases, track_parameter_rows
+from maglev_bridge.interaction.timestep import job_memory_mb
+from maglev_bridge.pipeline.cases import case_sections as _case_sections, expand as expand_studies
+from maglev_bridge.pipeline.cases import identified_name, variant_sections
+from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
+from maglev_bridge.pipeline.config import validate as validate_config
+from maglev_bridge.pipeline.guards import run_size
 
 validate_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 
@@ -23,7 +23,22 @@ TRACK_ROWS = track_parameter_rows(config, VARIANTS) if "track_parameters" in con
 CASES = list(CASE_TABLE)
 HAS_IDENTIFIED = bool(config.get("identification", {}).get("identified"))
 STYLE = "paper/matplotlibrc"
-FIGURE_CODE = ["src/maglev_bridge/figures.py", "src/maglev_bridge/plotting.py"]
+
+
+def code(*parts):
+    """Source files a rule's outputs depend on: whole floors ("structure") or single modules
+    ("pipeline/uq"), so that a change to the code that runs reruns the rule."""
+    src = Path(workflow.basedir) / "src" / "maglev_bridge"
+    files = []
+    for part in parts:
+        folder = src / part
+        found = sorted(folder.glob("*.py")) if folder.is_dir() else [src / f"{part}.py"]
+        files += [str(f.relative_to(workflow.basedir)) for f in found]
+    return files
+
+
+RUN_CODE = code("structure", "vehicle", "interaction")  # everything a coupled run executes
+FIGURE_CODE = code("report", "analysis/signals")
 
 
 wildcard_constraints:

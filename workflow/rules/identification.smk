@@ -9,12 +9,9 @@ IDENT_CONFIG = {k: v for k, v in config.items()
                 if k in ("bridge", "track", "train", "electromagnet", "controller", "simulation",
                          "irregularity", "metrics")}
 IDENT_CONFIG["identification"] = {k: v for k, v in IDENT.items() if k != "identified"}
-RUN_CODE = ["src/maglev_bridge/identification.py", "src/maglev_bridge/runner.py",
-            "src/maglev_bridge/coupling.py", "src/maglev_bridge/modal.py",
-            "src/maglev_bridge/metrics.py", "src/maglev_bridge/compare.py",
-            "src/maglev_bridge/timestep.py", "src/maglev_bridge/control.py",
-            "src/maglev_bridge/magnet.py"]
-IDENT_CODE = RUN_CODE + ["src/maglev_bridge/pipeline/identification.py"]
+SAMPLE_CODE = RUN_CODE + code("analysis/identification", "analysis/metrics", "analysis/compare",
+                             "analysis/signals")
+IDENT_CODE = SAMPLE_CODE + code("pipeline/identification")
 
 
 rule identification_design:
@@ -73,7 +70,7 @@ rule convergence:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
-        code=RUN_CODE + ["src/maglev_bridge/pipeline/convergence.py"],
+        code=SAMPLE_CODE + code("pipeline/convergence"),
     output:
         csv="results/studies/convergence.csv",
     params:

@@ -5,7 +5,7 @@ rule modal:
     message:
         "Modal extraction of model {wildcards.model}"
     input:
-        code=["src/maglev_bridge/fe/bridge.py", "src/maglev_bridge/modal.py"],
+        code=code("structure"),
     output:
         npz="results/modal/{model}.npz",
         csv="results/tables/modes_{model}.csv",

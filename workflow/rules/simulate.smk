@@ -6,15 +6,7 @@ rule simulate:
         "Coupled run of case {wildcards.case}"
     input:
         modal=case_modal,
-        code=[
-            "src/maglev_bridge/coupling.py",
-            "src/maglev_bridge/runner.py",
-            "src/maglev_bridge/modal.py",
-            "src/maglev_bridge/control.py",
-            "src/maglev_bridge/magnet.py",
-            "src/maglev_bridge/train.py",
-            "src/maglev_bridge/timestep.py",
-        ],
+        code=RUN_CODE,
     output:
         npz="results/sim/{case}.npz",
     params:

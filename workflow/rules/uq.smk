@@ -11,7 +11,7 @@ rule uq_batch:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
-        code=RUN_CODE + ["src/maglev_bridge/uq.py", "src/maglev_bridge/pipeline/uq.py"],
+        code=SAMPLE_CODE + code("analysis/uq", "pipeline/uq"),
     output:
         csv="results/uq/batches/{batch}.csv",
     params:
@@ -35,7 +35,7 @@ rule uq:
     input:
         batches=expand("results/uq/batches/{batch}.csv", batch=range(UQ.get("batches", 1))),
         reported="paper/reported.yaml",
-        code=["src/maglev_bridge/uq.py", "src/maglev_bridge/pipeline/uq.py"],
+        code=code("analysis/uq", "pipeline/uq"),
     output:
         samples="results/uq/samples.csv",
         bands="results/uq/bands.csv",

@@ -1,7 +1,7 @@
 """Snakemake adapter of rule `compare`."""
 
+from maglev_bridge.pipeline.compare import compare_stage
 from maglev_bridge.pipeline.log import log_to
-from maglev_bridge.stages import compare_stage
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

@@ -1,7 +1,7 @@
 """Snakemake adapter of every figure rule: figures.<rule>(**named inputs, **params, out)."""
 
-from maglev_bridge import figures
 from maglev_bridge.pipeline.log import log_to
+from maglev_bridge.report import figures
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

@@ -1,7 +1,7 @@
 """Snakemake adapter of rule `local_study`."""
 
 from maglev_bridge.pipeline.log import log_to
-from maglev_bridge.stages import local_study_stage
+from maglev_bridge.pipeline.metrics import local_study_stage
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

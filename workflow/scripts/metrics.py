@@ -1,7 +1,7 @@
 """Snakemake adapter of rule `metrics`."""
 
 from maglev_bridge.pipeline.log import log_to
-from maglev_bridge.stages import metrics_stage
+from maglev_bridge.pipeline.metrics import metrics_stage
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

@@ -1,7 +1,7 @@
 """Snakemake adapter of rule `modal_summary`."""
 
 from maglev_bridge.pipeline.log import log_to
-from maglev_bridge.stages import modal_summary_stage
+from maglev_bridge.pipeline.metrics import modal_summary_stage
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

@@ -3,7 +3,7 @@
 from pathlib import Path
 
 from maglev_bridge.pipeline.log import log_to
-from maglev_bridge.stages import render_paper
+from maglev_bridge.pipeline.paper import render_paper
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

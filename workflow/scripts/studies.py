@@ -1,7 +1,8 @@
 """Snakemake adapter of the study rules: the table, then its figure."""
 
-from maglev_bridge import figures, stages
+from maglev_bridge.pipeline import studies as stages
 from maglev_bridge.pipeline.log import log_to
+from maglev_bridge.report import figures
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 out = [sm.output.png, sm.output.pdf]

@@ -1,7 +1,7 @@
 """Snakemake adapter of rule `table2`."""
 
 from maglev_bridge.pipeline.log import log_to
-from maglev_bridge.stages import table2
+from maglev_bridge.pipeline.tables import table2
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with log_to(sm.log[0]):

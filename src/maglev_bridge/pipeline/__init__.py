@@ -1,1 +1,2 @@
-"""Snakemake stages: paths and config sections in, files out (one module per rule family)."""
+"""Floor 5, the pipeline: config, guards, case expansion, file I/O and one stage module per rule
+family (paths and config sections in, files out)."""

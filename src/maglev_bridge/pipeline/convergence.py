@@ -15,11 +15,13 @@ from typing import Any
 
 import pandas as pd
 
-from .. import identification as ident
-from .. import io, metrics, timestep
-from ..fe.bridge import build_mesh
-from ..modal import extract
-from ..runner import run_case
+from ..analysis import identification as ident
+from ..analysis import metrics
+from ..interaction import timestep
+from ..interaction.runner import run_case
+from ..structure.bridge import build_mesh
+from ..structure.modes import extract
+from . import io
 
 SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation", "irregularity")
 COLUMNS = ("bridge_acc80_max", "rail_acc80_max", "bridge_defl_max")

@@ -19,8 +19,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from .. import identification as ident
-from .. import io
+from ..analysis import identification as ident
+from . import io
 
 log = logging.getLogger("maglev_bridge")
 

@@ -9,8 +9,9 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .. import io, modal
-from ..fe.bridge import build_mesh
+from ..structure import modes
+from ..structure.bridge import build_mesh
+from . import io
 from .log import log
 
 
@@ -30,9 +31,9 @@ def modal_stage(
         "model %s: %s elements (%s), %d nodes", model, counts["total"], counts, len(mesh.nodes)
     )
     try:
-        basis = modal.extract(mesh, modal_cfg["f_max"], modal_cfg["local_energy_share"])
-    except modal.ModalError as e:
-        raise modal.ModalError(
+        basis = modes.extract(mesh, modal_cfg["f_max"], modal_cfg["local_energy_share"])
+    except modes.ModalError as e:
+        raise modes.ModalError(
             f"model {model}: {e} (check the stiffnesses of the bridge and track sections and "
             "the variant's overrides)"
         ) from e

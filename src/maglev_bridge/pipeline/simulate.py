@@ -5,8 +5,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from .. import io
-from ..runner import HISTORY_FIELDS, run_case
+from ..interaction.runner import run_case
+from ..interaction.state import SINGLE
+from . import io
 
 
 def simulate_stage(
@@ -21,5 +22,5 @@ def simulate_stage(
     basis, basis_meta = io.load_npz(modal_npz)
     result, meta = run_case(basis, case, sections, name)
     meta["mesh"] = basis_meta.get("element_counts")
-    io.save_npz(npz, result, meta, compress=False, single=HISTORY_FIELDS)
+    io.save_npz(npz, result.arrays(), meta, compress=False, single=SINGLE)
     return meta

@@ -15,8 +15,9 @@ from typing import Any
 
 import pandas as pd
 
-from .. import identification as ident
-from .. import io, uq
+from ..analysis import identification as ident
+from ..analysis import uq
+from . import io
 
 log = logging.getLogger("maglev_bridge")
 

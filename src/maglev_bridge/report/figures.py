@@ -13,8 +13,10 @@ from typing import Any
 import matplotlib
 import numpy as np
 
-from . import io, modal, plotting
-from .signals import amplitude_spectrum, lowpass
+from ..analysis.signals import amplitude_spectrum, lowpass
+from ..pipeline import io
+from ..structure.classify import relative_rail_shape, select_by_wavelength
+from . import plotting
 
 Paths = list[str | Path]
 RESOLUTION = 0.01  # Hz, zero-padded spectra (the runs start and end at rest)
@@ -82,8 +84,8 @@ def fig13(npz_a: str | Path, wavelengths: list[float], style: str | Path, out: P
 
     b, _ = io.load_npz(npz_a)
     shapes = []
-    for m in modal.select_by_wavelength(b, wavelengths):
-        track = int(np.argmax(np.sum(modal.relative_rail_shape(b, m) ** 2, axis=1)))
+    for m in select_by_wavelength(b, wavelengths):
+        track = int(np.argmax(np.sum(relative_rail_shape(b, m) ** 2, axis=1)))
         shapes.append(
             {
                 "rail": b["phi_rail_uz"][track, :, m],

@@ -111,7 +111,7 @@ def identified_cases(
 ) -> tuple[dict[str, dict], dict[str, dict]]:
     """Variants ``A_id`` / ``B_id`` (the identified set of ``identification.identified`` applied
     to models A and B) and the paper's cases on them (``A_100`` -> ``A_id_100``)."""
-    from .identification import apply, unknowns
+    from ..analysis.identification import apply, unknowns
 
     spec = unknowns(config["identification"]["unknowns"])
     full = apply(config, config["identification"]["identified"], spec)
@@ -203,42 +203,3 @@ def study_cases(config: dict[str, Any], study: str) -> list[str]:
     only = {k: v for k, v in config.items() if k != "identification"}
     _, cases = expand(only | {"studies": {study: config["studies"][study]}, "cases": {}})
     return list(cases)
-
-
-def resonance_speeds(
-    f1: float, pitch: float, f_local: float, spacing: float, v_range: tuple[float, float]
-) -> list[tuple[float, str]]:
-    """Speeds [km/h] in ``v_range`` where f = v / lambda (eq. 10) meets a natural frequency:
-    the bridge's f1 excited at the module pitch (v = f1 d / k) and the F-rail's local band
-    excited at the rail-bed spacing (v = f_local s / k), k = 1, 2, ..."""
-    out = []
-    for f, length, what in ((f1, pitch, "f1 · pitch"), (f_local, spacing, "f_loc · bed")):
-        for k in range(1, 40):
-            v = 3.6 * f * length / k
-            if v_range[0] <= v <= v_range[1]:
-                out.append((v, f"{what}/{k}"))
-    return sorted(out)
-
-
-SWEEP_COLUMNS = (
-    "bridge_defl_max",
-    "bridge_acc20_max",
-    "bridge_acc80_max",
-    "rail_acc20_max",
-    "rail_acc80_max",
-    "rail_local_defl_max",
-    "force_std",
-    "gap_std",
-    "force_local_amp",
-    "bridge_acc_local_amp",
-)
-
-
-def metric_rows(metrics: list[dict[str, Any]], **extra: Any) -> list[dict[str, Any]]:
-    """One row per run with the common columns (NaN where a model has no F-rail)."""
-    rows = []
-    for m in metrics:
-        row = {"case": m["case"], "model": m["model"], "speed_kmh": 3.6 * m["speed"]}
-        row |= {c: m.get(c, np.nan) for c in SWEEP_COLUMNS}
-        rows.append(row | extra)
-    return rows

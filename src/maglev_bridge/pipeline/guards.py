@@ -9,12 +9,12 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from . import timestep
-from .control import build_controller
-from .fe.bridge import geometry_problems
-from .stability import poles, state_matrix
-from .studies import case_sections, variant_sections
-from .train import build_train
+from ..interaction import timestep
+from ..interaction.stability import poles, state_matrix
+from ..structure.bridge import geometry_problems
+from ..vehicle.control import build_controller
+from ..vehicle.train import build_train
+from .cases import case_sections, variant_sections
 
 
 def problems(

@@ -15,20 +15,23 @@ from typing import Any
 
 import numpy as np
 
-from . import irregularity, modal, timestep
-from .control import build_controller
-from .coupling import SimulationError, modal_track, simulate
+from ..structure.classify import select_modes
+from ..structure.shapes import loaded_line
+from ..structure.track import modal_track
+from ..vehicle.control import build_controller
+from ..vehicle.train import build_train
+from . import irregularity, timestep
+from .coupling import SimulationError, simulate
 from .stability import poles, state_matrix
-from .train import build_train
+from .state import History
 
 log = logging.getLogger("maglev_bridge")
-HISTORY_FIELDS = ("q", "qdd", "force", "gap", "current", "body_acc", "frame_acc")
 
 
 def case_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray:
     """Mode indices a case keeps: all up to the case's ``f_max``, optionally truncated to the
     global modes plus the local modes nearest ``local_wavelengths``."""
-    modes = modal.select_modes(basis, case.get("local_wavelengths"))
+    modes = select_modes(basis, case.get("local_wavelengths"))
     return modes[basis["freq"][modes] <= case.get("f_max", np.inf)]
 
 
@@ -73,7 +76,7 @@ def run_case(
     case: dict[str, Any],
     sections: dict[str, dict[str, Any]],
     name: str = "case",
-) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+) -> tuple[History, dict[str, Any]]:
     """(histories, meta) of one coupled run; see the module docstring."""
     bridge, track_cfg, em = sections["bridge"], sections["track"], sections["electromagnet"]
     sim = sections["simulation"] | {k: case[k] for k in ("dt", "output_stride") if k in case}
@@ -93,7 +96,7 @@ def run_case(
         load_model=em["load_model"],
         fastener_damping=track_cfg["fastener_damping"] if basis["springs"].size else 0.0,
     )
-    line_start = float(basis[f"x_{modal.loaded_line(basis)}"][0])
+    line_start = float(basis[f"x_{loaded_line(basis)}"][0])
     if line_start < 0:  # a rail running on over the approach: start as far before its end
         sim = sim | {"approach": sim["approach"] - line_start}
     size = _guard(name, case, sim, basis["freq"][modes], sections, train)

@@ -14,6 +14,7 @@ import scipy.sparse as sp
 from .elements import Section, beam_global, spring_uz
 
 UZ = 2
+RY = 4
 DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
 
 
@@ -40,6 +41,17 @@ class Mesh:
     spring_c: np.ndarray | None = None  # (n_spring,) dashpots in parallel [N s/m]; None: none
     fixed: np.ndarray | None = None
     node_sets: dict[str, np.ndarray] = field(default_factory=dict)
+
+    def lines(self, kind: str) -> list[np.ndarray]:
+        """Node sets ``{kind}_0``, ``{kind}_1``, ... (the girder or rail lines), in order."""
+        keys = [k for k in self.node_sets if k.rpartition("_")[0] == kind]
+        keys = [k for k in keys if k.rpartition("_")[2].isdigit()]
+        return [self.node_sets[k] for k in sorted(keys, key=lambda k: int(k.rpartition("_")[2]))]
+
+    def nodes_of(self, kind: str) -> np.ndarray:
+        """Every node of the ``kind`` lines, or of the set ``kind`` (``diaphragm``)."""
+        sets = self.lines(kind) or [self.node_sets.get(kind, np.zeros(0, dtype=np.int64))]
+        return np.concatenate(sets).astype(np.int64)
 
     def __post_init__(self) -> None:
         if self.fixed is None:

@@ -15,8 +15,9 @@ from typing import Any
 
 import numpy as np
 
-from .coupling import modal_track
-from .modal import line_shape, mode_pair, select_by_wavelength
+from ..structure.classify import mode_pair, select_by_wavelength
+from ..structure.shapes import line_shape
+from ..structure.track import modal_track
 from .signals import amplitude_spectrum, band_peak, lowpass
 
 PHASES = ("entering", "covering", "leaving")

@@ -21,8 +21,9 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.stats import qmc
 
-from . import compare, timestep
-from .config import SCHEMA, schema_messages
+from ..interaction import timestep
+from ..pipeline.config import SCHEMA, schema_messages
+from . import compare
 
 log = logging.getLogger("maglev_bridge")
 Sections = dict[str, dict[str, Any]]
@@ -159,9 +160,9 @@ def evaluate(
     """Every comparison value the paper's A and B runs determine, for one sample: the row ids
     of ``compare.MEASURES`` (numbers in the paper's units, relations as 1 / 0); an unstable or
     failed run gives ``stable`` 0 and no values."""
+    from ..interaction.coupling import SimulationError
+    from ..interaction.runner import run_case
     from . import metrics
-    from .coupling import SimulationError
-    from .runner import run_case
 
     cfg = apply(config, sample, spec)
     speed = cfg["identification"]["speed_kmh"]

@@ -14,7 +14,7 @@ from typing import Any
 import jsonschema
 import yaml
 
-SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+SCHEMA = Path(__file__).resolve().parents[3] / "workflow" / "schemas" / "config.schema.yaml"
 
 
 class ConfigError(ValueError):
@@ -69,7 +69,7 @@ def variant_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) -
     """Schema violations of every model variant of the ``variants`` section: each base section
     merged with the variant's overrides is validated like the base (unknown keys refused), and
     the message names the key inside the variant (``variants.A_x.bridge.dampng``)."""
-    from .studies import VARIANT_SECTIONS, merge
+    from .cases import VARIANT_SECTIONS, merge
 
     out = []
     for name, v in config.get("variants", {}).items():
@@ -87,7 +87,7 @@ def validate(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> dict[s
     """Raise ``ConfigError`` listing every schema violation (base sections, then the sections
     of every model variant), then every bad identification entry, then every problem of the
     expanded cases and variants (``_case_messages``); return the config unchanged."""
-    from .identification import check
+    from ..analysis.identification import check
 
     messages = schema_messages(config, schema_path) or variant_messages(config, schema_path)
     messages = messages or check(config, schema_path) or _case_messages(config)
@@ -100,8 +100,8 @@ def _case_messages(config: dict[str, Any]) -> list[str]:
     """Problems of the expanded variants and cases, each naming its key: dangling references,
     span-dependent geometry that does not fit the span, duplicates, a time step that cannot
     resolve the run, histories that would not fit in ``simulation.memory_limit``."""
+    from .cases import expand
     from .guards import problems
-    from .studies import expand
 
     variants, cases = expand(config)
     return _references(config, variants, cases) or problems(config, variants, cases)

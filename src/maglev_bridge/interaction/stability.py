@@ -20,8 +20,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as sla
 
-from .control import Controller
-from .train import Train
+from ..vehicle.control import Controller
+from ..vehicle.train import Train
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,46 @@
+"""Study tables: the common metric columns per run, and the resonance speeds of eq. (10)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+
+def resonance_speeds(
+    f1: float, pitch: float, f_local: float, spacing: float, v_range: tuple[float, float]
+) -> list[tuple[float, str]]:
+    """Speeds [km/h] in ``v_range`` where f = v / lambda (eq. 10) meets a natural frequency:
+    the bridge's f1 excited at the module pitch (v = f1 d / k) and the F-rail's local band
+    excited at the rail-bed spacing (v = f_local s / k), k = 1, 2, ..."""
+    out = []
+    for f, length, what in ((f1, pitch, "f1 · pitch"), (f_local, spacing, "f_loc · bed")):
+        for k in range(1, 40):
+            v = 3.6 * f * length / k
+            if v_range[0] <= v <= v_range[1]:
+                out.append((v, f"{what}/{k}"))
+    return sorted(out)
+
+
+SWEEP_COLUMNS = (
+    "bridge_defl_max",
+    "bridge_acc20_max",
+    "bridge_acc80_max",
+    "rail_acc20_max",
+    "rail_acc80_max",
+    "rail_local_defl_max",
+    "force_std",
+    "gap_std",
+    "force_local_amp",
+    "bridge_acc_local_amp",
+)
+
+
+def metric_rows(metrics: list[dict[str, Any]], **extra: Any) -> list[dict[str, Any]]:
+    """One row per run with the common columns (NaN where a model has no F-rail)."""
+    rows = []
+    for m in metrics:
+        row = {"case": m["case"], "model": m["model"], "speed_kmh": 3.6 * m["speed"]}
+        row |= {c: m.get(c, np.nan) for c in SWEEP_COLUMNS}
+        rows.append(row | extra)
+    return rows

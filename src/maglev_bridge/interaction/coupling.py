@@ -1,0 +1,193 @@
+"""Coupled maglev train - track - bridge integration (eq. 9), incremental-iterative Newmark-beta.
+
+Bridge (eq. 7): q'' + C q' + diag(omega^2) q = -sum_j phi_bar(x_j) f_j, with mass-normalised
+modes seen by each magnet (``modal.shape_table``: averaged over the magnet, or at its centre
+for the point-load model) and C = diag(2 zeta_n omega_n) (Rayleigh, eq. 8a) plus the fastener
+dashpots projected into the modes, Phi_f^T C_f Phi_f (full, non-proportional). Train
+(eqs. 1-2): ``train.Train``. Gap c_j = c0 + w(x_j) - z_magnet,j, where w is the rail (model A)
+or girder (model B) displacement the magnet sees through the same table; force
+f_j = k_m (i_j / c_j)^2 (eq. 6), current and observer per force point (eqs. 3-4).
+
+At every step both subsystems are advanced by Newmark (average acceleration) and the observer
+by the trapezoidal rule. Everything except the magnet law is linear in the forces f_{n+1}, so the
+force-free part of the step is computed once and only f is iterated (fixed point, Yau 2009)
+until max |f^(k+1) - f^(k)| < tol * f0. A step that does not converge, a gap outside
+``gap_limits`` or a non-finite state stops the run with ``SimulationError``.
+"""
+
+from __future__ import annotations
+
+import logging
+import sys
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from ..structure.track import ModalTrack
+from ..vehicle.control import Controller
+from ..vehicle.train import Train
+from . import timestep
+from .kernel import advance
+from .newmark import Newmark
+from .state import NO_CONVERGENCE, OK, Chunk, History, Model, State
+
+log = logging.getLogger("maglev_bridge")
+
+
+class SimulationError(RuntimeError):
+    """The coupled run failed (lost levitation, no convergence, instability)."""
+
+
+def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[str, Any]) -> Model:
+    """The loop's fixed matrices: Newmark effective-mass inverses of modes and modules, the
+    observer step and the control gains."""
+    dt, beta, gamma = sim["dt"], sim["newmark"]["beta"], sim["newmark"]["gamma"]
+    bridge = Newmark(
+        np.eye(len(track.omega)), track.damping, np.diag(track.omega**2), dt, beta, gamma
+    )
+    vehicle = Newmark(train.M, train.C, train.K, dt, beta, gamma)
+    P_obs, Q_obs = ctrl.observer_step(dt)
+    inv_q = np.ascontiguousarray(bridge.inverse)
+    return Model(
+        table=np.ascontiguousarray(track.table),
+        dt=dt,
+        beta=beta,
+        gamma=gamma,
+        inv_q=inv_q,
+        damping_q=np.ascontiguousarray(track.damping),
+        stiffness_q=track.omega**2,
+        proportional=track.proportional,
+        inv_q_diag=np.diag(inv_q).copy(),
+        damping_q_diag=np.diag(track.damping).copy(),
+        inv_v=vehicle.inverse,
+        damping_v=train.C,
+        stiffness_v=train.K,
+        force_to_acc=np.ascontiguousarray(train.B.T @ vehicle.inverse.T),
+        offsets=train.point_offsets,
+        f0=train.static_force,
+        gains=np.array([ctrl.i0, ctrl.kp, ctrl.kv, ctrl.ka, ctrl.ki, ctrl.k_m, ctrl.c0]),
+        P_obs=P_obs,
+        Q_obs=Q_obs,
+        tol=sim["tolerance"] * train.static_force,
+        max_iterations=sim["max_iterations"],
+        gap_lo=sim["gap_limits"][0],
+        gap_hi=sim["gap_limits"][1],
+        stride=int(sim.get("output_stride", 1)),
+    )
+
+
+def rest_state(n_q: int, train: Train, ctrl: Controller) -> State:
+    """Levitating at rest at the rated gap on a rigid guideway, the bridge at rest."""
+    n_mod, n_pts, f0 = train.n_modules, train.n_points, train.static_force
+    return State(
+        q=np.zeros(n_q),
+        qd=np.zeros(n_q),
+        qdd=np.zeros(n_q),
+        u=np.zeros((n_mod, 3)),
+        ud=np.zeros((n_mod, 3)),
+        udd=np.zeros((n_mod, 3)),
+        force=np.full(n_pts, f0),
+        force_prev=np.full(n_pts, f0),
+        gap=np.full(n_pts, ctrl.c0),
+        acc=np.zeros(n_pts),
+        observer=np.vstack([np.full(n_pts, ctrl.c0), np.zeros(n_pts)]),
+        integral=np.zeros(n_pts),
+    )
+
+
+def empty_history(t: np.ndarray, nose: np.ndarray, n_q: int, train: Train, ctrl: Controller):
+    """Histories to fill, step 0 at rest (rated force, gap and current)."""
+    n_out, n_pts, n_mod = len(t), train.n_points, train.n_modules
+    h = History(
+        t=t,
+        x_nose=nose,
+        q=np.zeros((n_q, n_out)),
+        qdd=np.zeros((n_q, n_out)),
+        force=np.zeros((n_pts, n_out)),
+        gap=np.zeros((n_pts, n_out)),
+        current=np.zeros((n_pts, n_out)),
+        body_acc=np.zeros((n_mod, n_out)),
+        frame_acc=np.zeros((n_mod, n_out)),
+        iterations=np.zeros(n_out, dtype=np.int64),
+        bridge_disp=np.zeros(0),
+        bridge_acc=np.zeros(0),
+        rail_disp=np.zeros(0),
+        rail_acc=np.zeros(0),
+    )
+    h.force[:, 0], h.gap[:, 0], h.current[:, 0] = train.static_force, ctrl.c0, ctrl.i0
+    return h
+
+
+def _failure(status: int, name: str, t: float, err: float, state: State, sim) -> str:
+    """The message of a run the kernel stopped."""
+    if status == NO_CONVERGENCE:
+        return (
+            f"case {name}: force iteration did not converge in {sim['max_iterations']} "
+            f"iterations at t = {t:.4f} s (max |df| = {err:.3g} N)"
+        )
+    g, (lo, hi) = state.gap, sim["gap_limits"]
+    return (
+        f"case {name}: gap left [{lo * 1e3:.1f}, {hi * 1e3:.1f}] mm near t = {t:.4f} s "
+        f"(last accepted gaps {g.min() * 1e3:.3f}-{g.max() * 1e3:.3f} mm): levitation lost"
+    )
+
+
+def simulate(
+    track: ModalTrack,
+    train: Train,
+    ctrl: Controller,
+    speed: float,
+    sim: dict[str, Any],
+    name: str = "case",
+    irregularity: tuple[np.ndarray, np.ndarray] | None = None,
+) -> History:
+    """Run the train over the span at ``speed`` [m/s]; histories with time on the last axis.
+    ``irregularity``: (x, r) table of the magnet-averaged guideway profile [m], upward positive,
+    added to every gap (c = c0 + w + r - z_magnet)."""
+    model = kernel_model(track, train, ctrl, sim)
+    n_steps = timestep.n_steps(track.span, train.length, speed, sim)
+    t_all = np.arange(n_steps + 1) * sim["dt"]
+    nose_all = -sim["approach"] + speed * t_all
+    nonzero = np.abs(track.table).max(axis=1) > 0
+    offsets = train.point_x(0.0)[None, :]
+
+    def chunk_tables(n0: int, n1: int) -> Chunk:
+        """Look-ups of steps n0..n1-1 (built per chunk, so a run's memory is its histories)."""
+        positions = offsets + nose_all[n0:n1, None]
+        rows, weights = track.lookup(positions)
+        active = nonzero[rows] | nonzero[np.minimum(rows + 1, len(track.table) - 1)]
+        irr = (
+            np.zeros((1, train.n_points))
+            if irregularity is None
+            else np.interp(positions, *irregularity)
+        )
+        return Chunk(rows, weights, active, irr)
+
+    n_out = n_steps // model.stride + 1
+    t, nose = t_all[:: model.stride][:n_out], nose_all[:: model.stride][:n_out]
+    state = rest_state(len(track.omega), train, ctrl)
+    h = empty_history(t, nose, len(track.omega), train, ctrl)
+    chunk = max(1, n_steps // 40)
+    progress = tqdm(
+        total=n_steps, desc=name, unit="step", disable=not sys.stderr.isatty(), leave=False
+    )
+    with progress as bar:
+        for n0 in range(1, n_steps + 1, chunk):
+            n1 = min(n0 + chunk, n_steps + 1)
+            status, n, err = advance(n0, n1, chunk_tables(n0, n1), model, state, h)
+            if status != OK:
+                raise SimulationError(_failure(status, name, t_all[n], err, state, sim))
+            bar.update(n1 - n0)
+            if (n1 - 1) % (10 * chunk) < chunk:
+                log.info(
+                    "%s: t = %.2f / %.2f s, nose at %.1f m",
+                    name,
+                    t_all[n1 - 1],
+                    t_all[-1],
+                    nose_all[n1 - 1],
+                )
+    lines = {}
+    for key, shape in track.outputs.items():  # downward positive
+        lines[f"{key}_disp"], lines[f"{key}_acc"] = -(shape @ h.q), -(shape @ h.qdd)
+    return h._replace(**lines)

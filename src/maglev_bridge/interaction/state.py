@@ -1,0 +1,105 @@
+"""The named data of a coupled run: the state the kernel advances, the fixed model it reads,
+the look-ups of a chunk of steps and the histories it fills (``kernel``, ``coupling``)."""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+OK, NO_CONVERGENCE, GAP_OUT_OF_RANGE = 0, 1, 2
+
+
+class State(NamedTuple):
+    """The coupled state at the last accepted step (SI)."""
+
+    q: np.ndarray  # (n_q,) modal co-ordinates
+    qd: np.ndarray  # (n_q,)
+    qdd: np.ndarray  # (n_q,)
+    u: np.ndarray  # (n_modules, 3) body, frame heave, frame pitch
+    ud: np.ndarray  # (n_modules, 3)
+    udd: np.ndarray  # (n_modules, 3)
+    force: np.ndarray  # (n_points,) magnet forces [N]
+    force_prev: np.ndarray  # (n_points,) at the step before (extrapolation)
+    gap: np.ndarray  # (n_points,) [m]
+    acc: np.ndarray  # (n_points,) measured magnet acceleration [m/s^2], upward
+    observer: np.ndarray  # (2, n_points) estimated gap and gap rate
+    integral: np.ndarray  # (n_points,) time integral of the gap error [m s]
+
+
+class Model(NamedTuple):
+    """Everything the loop needs that does not change from step to step (SI)."""
+
+    table: np.ndarray  # (n_rows, n_q) shapes the magnets see (``shapes.shape_table``)
+    dt: float
+    beta: float
+    gamma: float
+    inv_q: np.ndarray  # (n_q, n_q) modal effective-mass inverse
+    damping_q: np.ndarray  # (n_q, n_q) modal damping matrix [1/s]
+    stiffness_q: np.ndarray  # (n_q,) omega^2 [1/s^2]
+    proportional: bool  # modal damping diagonal
+    inv_q_diag: np.ndarray  # (n_q,) diagonal of inv_q, used when proportional
+    damping_q_diag: np.ndarray  # (n_q,)
+    inv_v: np.ndarray  # (3, 3) train module effective-mass inverse
+    damping_v: np.ndarray  # (3, 3)
+    stiffness_v: np.ndarray  # (3, 3)
+    force_to_acc: np.ndarray  # (4, 3) module accelerations per unit point force
+    offsets: np.ndarray  # (4,) force points from the module centre [m]
+    f0: float  # static force per point [N]
+    gains: np.ndarray  # i0, kp, kv, ka, ki, k_m, c0
+    P_obs: np.ndarray  # (2, 2) trapezoidal observer step
+    Q_obs: np.ndarray  # (2, 2)
+    tol: float  # force tolerance [N]
+    max_iterations: int
+    gap_lo: float  # [m]
+    gap_hi: float  # [m]
+    stride: int  # store every stride-th step
+
+
+class Chunk(NamedTuple):
+    """Look-ups of steps n0..n1-1 (row n - n0), built per chunk of steps."""
+
+    rows: np.ndarray  # (n, n_points) table row below each force point
+    weights: np.ndarray  # (n, n_points) linear weight of the next row
+    active: np.ndarray  # (n, n_points) force point on the structure
+    profile: np.ndarray  # (n, n_points) guideway irregularity, or (1, n_points) zeros
+
+
+class History(NamedTuple):
+    """Histories of one coupled run at step 0 and every ``stride``-th step (column n // stride),
+    time on the last axis, vertical motions downward positive (SI). The kernel fills ``q`` to
+    ``iterations``; the mid-span responses follow from q and qdd (empty rail fields in model B)."""
+
+    t: np.ndarray  # (n_out,) [s]
+    x_nose: np.ndarray  # (n_out,) nose position [m]
+    q: np.ndarray  # (n_q, n_out) modal co-ordinates
+    qdd: np.ndarray  # (n_q, n_out) modal accelerations
+    force: np.ndarray  # (n_points, n_out) magnet forces [N]
+    gap: np.ndarray  # (n_points, n_out) [m]
+    current: np.ndarray  # (n_points, n_out) [A]
+    body_acc: np.ndarray  # (n_modules, n_out) car-body share [m/s^2], upward
+    frame_acc: np.ndarray  # (n_modules, n_out) frame heave [m/s^2], upward
+    iterations: np.ndarray  # (n_out,) force iterations of the step
+    bridge_disp: np.ndarray  # (n_out,) mid-span of the loaded girder [m]
+    bridge_acc: np.ndarray  # (n_out,) [m/s^2]
+    rail_disp: np.ndarray  # (n_out,) mid-span F-rail [m], empty without a rail
+    rail_acc: np.ndarray  # (n_out,) [m/s^2]
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        """The non-empty histories by name (what ``io.save_npz`` writes)."""
+        return {k: v for k, v in zip(self._fields, self, strict=True) if v.size}
+
+    def __getitem__(self, key):  # type: ignore[override]
+        """``run["gap"]``: the same access as for a loaded npz (an int indexes the tuple)."""
+        if isinstance(key, str):
+            value = getattr(self, key)
+            if not value.size:
+                raise KeyError(key)
+            return value
+        return tuple.__getitem__(self, key)
+
+    def __contains__(self, key: object) -> bool:  # type: ignore[override]
+        return isinstance(key, str) and key in self._fields and getattr(self, key).size > 0
+
+
+SINGLE = History._fields[2:9]  # q .. frame_acc: stored as float32 in results/sim/*.npz

@@ -1,0 +1,57 @@
+"""Time the hot paths on the default config: ``python -m maglev_bridge.pipeline.benchmark``.
+
+Prints modal extraction time per model and, per case, the coupled run's wall time through
+``runner.run_case`` (after one warm-up run that loads the compiled kernel) and steps per second.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from functools import partial
+from pathlib import Path
+
+from ..interaction.runner import run_case
+from ..structure.bridge import build_mesh
+from ..structure.modes import extract
+from . import config as cfg
+
+CONFIG = Path(__file__).resolve().parents[3] / "workflow" / "config" / "config.yaml"
+SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation")
+
+
+def best_of(repeat: int, job):
+    """(best wall time [s], last result) of ``repeat`` calls of ``job``."""
+    times, result = [], None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        result = job()
+        times.append(time.perf_counter() - t0)
+    return min(times), result
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--config", default=str(CONFIG))
+    parser.add_argument("--repeat", type=int, default=3)
+    args = parser.parse_args(argv)
+    c = cfg.load(args.config)
+    sections = {k: c[k] for k in SECTIONS}
+    print(f"{'stage':<22}{'best [s]':>10}{'steps/s':>12}")
+    for model in ("A", "B"):
+        mesh = build_mesh(c["bridge"], c["track"], model)
+        seconds, basis = best_of(
+            args.repeat,
+            lambda: extract(mesh, c["modal"]["f_max"], c["modal"]["local_energy_share"]),
+        )
+        print(f"{'modal ' + model:<22}{seconds:>10.3f}{'':>12}")
+        case = {"model": model, "speed_kmh": 100.0}
+        run_case(basis, case, sections, "warm-up")
+        seconds, (_, meta) = best_of(args.repeat, lambda: run_case(basis, case, sections, model))
+        print(
+            f"{'run_case ' + model + '_100':<22}{seconds:>10.3f}{meta['n_steps'] / seconds:>12.0f}"
+        )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,50 @@
+"""Stages of rules `metrics`, `modal_summary` and `local_study`: scalars of runs and bases."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from ..analysis import local_study, metrics
+from ..analysis.modal_facts import summary
+from . import io
+
+
+def metrics_stage(sim_npz: str | Path, metrics_cfg: dict[str, Any], json: str | Path) -> None:
+    """Scalar metrics of one coupled run."""
+    run, meta = io.load_npz(sim_npz)
+    io.save_json(json, metrics.run_metrics(run, meta, metrics_cfg))
+
+
+def modal_summary_stage(
+    npz_a: str | Path, npz_b: str | Path, wavelengths: list[float], json: str | Path
+) -> None:
+    """Modal facts of Table 2 and Fig. 6 for the comparison."""
+    (a, meta_a), (b, meta_b) = io.load_npz(npz_a), io.load_npz(npz_b)
+    counts = {"A": meta_a["element_counts"]["total"], "B": meta_b["element_counts"]["total"]}
+    io.save_json(json, summary(a, b, counts, wavelengths))
+
+
+def local_study_stage(
+    modal_npz: str | Path,
+    sim_npz: str | Path,
+    wavelengths: list[float],
+    damping: dict[str, Any],
+    metrics_cfg: dict[str, Any],
+    npz: str | Path,
+    json: str | Path,
+) -> None:
+    """Figs. 14-15: contributions and generalised loads of single local modes in a full run."""
+    basis, _ = io.load_npz(modal_npz)
+    run, meta = io.load_npz(sim_npz)
+    arrays, summary = local_study.study(
+        basis,
+        run,
+        meta,
+        wavelengths,
+        damping,
+        min(metrics_cfg["lowpass"]),
+        metrics_cfg["spectrum_resolution"],
+    )
+    io.save_npz(npz, arrays, {"case": meta["case"], "wavelengths": wavelengths}, compress=False)
+    io.save_json(json, summary)

@@ -1,0 +1,104 @@
+"""The modal track-bridge as the train sees it (eqs. 7-8a): kept modes, their damping and the
+table of shapes the magnets see.
+
+Bridge: q'' + C q' + diag(omega^2) q = -sum_j phi_bar(x_j) f_j, mass-normalised modes, with
+C = diag(2 zeta_n omega_n) (Rayleigh, eq. 8a) plus the fastener dashpots projected into the
+modes, Phi_f^T C_f Phi_f (full, non-proportional).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .shapes import line_shape, loaded_line, shape_table
+
+
+def rayleigh_damping(omega: np.ndarray, zeta: float, f_pair: tuple[float, float]) -> np.ndarray:
+    """Eq. (8a): zeta_n = a / (2 omega_n) + b omega_n / 2, with zeta at both anchor frequencies."""
+    wi, wk = 2 * np.pi * np.asarray(f_pair, float)
+    a = 2 * zeta * wi * wk / (wi + wk)
+    b = 2 * zeta / (wi + wk)
+    return a / (2 * omega) + b * omega / 2
+
+
+@dataclass(frozen=True)
+class ModalTrack:
+    """The modal track-bridge as the train sees it (SI)."""
+
+    omega: np.ndarray  # (n_modes,) [rad/s]
+    zeta: np.ndarray  # (n_modes,) Rayleigh damping ratios
+    damping: np.ndarray  # (n_modes, n_modes) modal damping matrix [1/s], Rayleigh + fasteners
+    table: np.ndarray  # (n_rows, n_modes) shapes the magnets see (``modal.shape_table``)
+    x_first: float  # x of table row 0 [m]
+    step: float  # table step [m]
+    outputs: dict[str, np.ndarray]  # name -> (n_modes,) shape at an output point
+    modes: np.ndarray  # indices into the modal basis
+    span: float  # [m]
+
+    @property
+    def proportional(self) -> bool:
+        """True when the modal damping matrix is diagonal (no fastener dashpots)."""
+        return not np.any(self.damping - np.diag(np.diag(self.damping)))
+
+    def shapes_at(self, x: np.ndarray) -> np.ndarray:
+        """Magnet-averaged shapes (len(x), n_modes) at magnet centres x (zero off the line)."""
+        k, w = self.lookup(x)
+        return self.table[k] * (1 - w)[..., None] + self.table[k + 1] * w[..., None]
+
+    def lookup(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Table row below x and the linear weight of the next row; outside reads zero rows."""
+        pos = (np.asarray(x) - self.x_first) / self.step
+        k = np.floor(pos).astype(np.int64)
+        w = pos - k
+        below, above = k < 0, k >= len(self.table) - 1
+        k = np.where(below, 0, np.where(above, len(self.table) - 2, k))
+        w = np.where(below, 0.0, np.where(above, 1.0, w))
+        return k, w
+
+
+def fastener_damping_matrix(
+    basis: dict[str, np.ndarray], modes: np.ndarray, c: float
+) -> np.ndarray:
+    """Phi_f^T C_f Phi_f [1/s]: a dashpot c [N s/m] across every fastener (rail pad) projected
+    into the kept mass-normalised modes with the fasteners' stretch shapes ``spring_delta``."""
+    delta = basis["spring_delta"][:, modes]
+    return c * delta.T @ delta
+
+
+def modal_track(
+    basis: dict[str, np.ndarray],
+    modes: np.ndarray,
+    damping: dict[str, Any],
+    magnet_length: float,
+    step: float,
+    span: float,
+    load_model: str = "spread",
+    fastener_damping: float = 0.0,
+) -> ModalTrack:
+    """Assemble the modal track-bridge for the coupling from a modal basis (track 0 loaded);
+    ``fastener_damping`` [N s/m per fastener] adds discrete rail-pad dashpots."""
+    line = loaded_line(basis)
+    omega = 2 * np.pi * basis["freq"][modes]
+    x_first, step, table = shape_table(basis, line, 0, modes, magnet_length, step, load_model)
+    mid = np.array([span / 2])
+    outputs = {"bridge": line_shape(basis, "girder", 0, mid, modes)[0]}
+    if line == "rail":
+        outputs["rail"] = line_shape(basis, "rail", 0, mid, modes)[0]
+    zeta = rayleigh_damping(omega, damping["zeta"], tuple(damping["f_pair"]))
+    C = np.diag(2 * zeta * omega)
+    if fastener_damping:
+        C = C + fastener_damping_matrix(basis, modes, fastener_damping)
+    return ModalTrack(
+        omega=omega,
+        zeta=zeta,
+        damping=C,
+        table=table,
+        x_first=x_first,
+        step=step,
+        outputs=outputs,
+        modes=modes,
+        span=span,
+    )
