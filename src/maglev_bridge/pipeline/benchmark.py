@@ -40,17 +40,16 @@ def main(argv: list[str] | None = None) -> None:
     print(f"{'stage':<22}{'best [s]':>10}{'steps/s':>12}")
     for model in ("A", "B"):
         mesh = build_mesh(c["bridge"], c["track"], model)
+        modal = c["modal"]
         seconds, basis = best_of(
-            args.repeat,
-            lambda: extract(mesh, c["modal"]["f_max"], c["modal"]["local_energy_share"]),
+            args.repeat, partial(extract, mesh, modal["f_max"], modal["local_energy_share"])
         )
         print(f"{'modal ' + model:<22}{seconds:>10.3f}{'':>12}")
         case = {"model": model, "speed_kmh": 100.0}
         run_case(basis, case, sections, "warm-up")
-        seconds, (_, meta) = best_of(args.repeat, lambda: run_case(basis, case, sections, model))
-        print(
-            f"{'run_case ' + model + '_100':<22}{seconds:>10.3f}{meta['n_steps'] / seconds:>12.0f}"
-        )
+        seconds, (_, meta) = best_of(args.repeat, partial(run_case, basis, case, sections, model))
+        steps = meta["n_steps"] / seconds
+        print(f"{'run_case ' + model + '_100':<22}{seconds:>10.3f}{steps:>12.0f}")
 
 
 if __name__ == "__main__":
