@@ -39,6 +39,7 @@ def code(*parts):
 
 RUN_CODE = code("structure", "vehicle", "interaction")  # everything a coupled run executes
 FIGURE_CODE = code("report", "analysis/signals")
+KERNEL = "results/logs/kernel/compiled.txt"  # written once the coupled loop is compiled
 
 
 wildcard_constraints:

@@ -21,6 +21,7 @@ rule identification_design:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
         reported="paper/reported.yaml",
+        kernel=KERNEL,
         code=IDENT_CODE,
     output:
         csv="results/identification/design/{batch}.csv",
@@ -46,6 +47,7 @@ rule identify:
         reported="paper/reported.yaml",
         design=expand("results/identification/design/{batch}.csv",
                       batch=range(IDENT.get("batches", 1))),
+        kernel=KERNEL,
         code=IDENT_CODE,
     output:
         identified="results/identification/identified.yaml",
@@ -70,6 +72,7 @@ rule convergence:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
+        kernel=KERNEL,
         code=SAMPLE_CODE + code("pipeline/convergence"),
     output:
         csv="results/studies/convergence.csv",

@@ -1,4 +1,23 @@
-# Coupled train-track-bridge simulation, one job per case of config["cases"].
+# Coupled train-track-bridge simulation, one job per case of config["cases"]. Rule `kernel`
+# compiles the coupled loop into numba's cache first, so that the concurrent jobs of a fresh DAG
+# load it instead of each compiling it (~20 s each).
+
+
+rule kernel:
+    message:
+        "Compile the coupled loop"
+    input:
+        code=RUN_CODE,
+    output:
+        txt=KERNEL,
+    params:
+        sections={k: config[k] for k in ("train", "electromagnet", "controller", "simulation")},
+    log:
+        "results/logs/kernel.log",
+    benchmark:
+        "results/benchmarks/kernel.tsv"
+    script:
+        "../scripts/kernel.py"
 
 
 rule simulate:
@@ -6,6 +25,7 @@ rule simulate:
         "Coupled run of case {wildcards.case}"
     input:
         modal=case_modal,
+        kernel=KERNEL,
         code=RUN_CODE,
     output:
         npz="results/sim/{case}.npz",

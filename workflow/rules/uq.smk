@@ -11,6 +11,7 @@ rule uq_batch:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
+        kernel=KERNEL,
         code=SAMPLE_CODE + code("analysis/uq", "pipeline/uq"),
     output:
         csv="results/uq/batches/{batch}.csv",

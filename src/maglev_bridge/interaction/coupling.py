@@ -191,3 +191,24 @@ def simulate(
     for key, shape in track.outputs.items():  # downward positive
         lines[f"{key}_disp"], lines[f"{key}_acc"] = -(shape @ h.q), -(shape @ h.qdd)
     return h._replace(**lines)
+
+
+def warm_up(train: Train, ctrl: Controller, sim: dict[str, Any]) -> History:
+    """A short run over a one-mode, 10 m simply supported beam of 5 t/m at 20 Hz (its first sine,
+    mass-normalised), which compiles the kernel (or loads it from numba's cache) with the
+    argument types of every real run."""
+    x = np.arange(-1.0, 12.0)
+    omega = np.array([2 * np.pi * 20.0])
+    amplitude = np.sqrt(2 / (5000.0 * 10.0))
+    track = ModalTrack(
+        omega=omega,
+        zeta=np.array([0.02]),
+        damping=np.diag(2 * 0.02 * omega),
+        table=amplitude * np.sin(np.pi * np.clip(x, 0.0, 10.0) / 10.0)[:, None],
+        x_first=float(x[0]),
+        step=1.0,
+        outputs={"bridge": np.array([amplitude])},
+        modes=np.array([0]),
+        span=10.0,
+    )
+    return simulate(track, train, ctrl, 50.0, sim, "warm-up")

@@ -18,7 +18,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 
 from ..vehicle.control import Controller
 from ..vehicle.train import Train
@@ -56,11 +55,9 @@ def state_matrix(
     G = np.hstack([P, -E])
     Ea = np.hstack([np.zeros((n_pts, n_q)), E])
     F = np.vstack([-P.T, np.kron(np.eye(n_mod), train.B)])
-    M = sla.block_diag(np.eye(n_q), np.kron(np.eye(n_mod), train.M))
-    C = sla.block_diag(damping if n_q else np.zeros((0, 0)), np.kron(np.eye(n_mod), train.C))
-    K = sla.block_diag(
-        np.diag(omega**2) if n_q else np.zeros((0, 0)), np.kron(np.eye(n_mod), train.K)
-    )
+    M = block_diag(np.eye(n_q), np.kron(np.eye(n_mod), train.M))
+    C = block_diag(damping if n_q else np.zeros((0, 0)), np.kron(np.eye(n_mod), train.C))
+    K = block_diag(np.diag(omega**2) if n_q else np.zeros((0, 0)), np.kron(np.eye(n_mod), train.K))
     g = ctrl.force_gains()
     Mt_inv = np.linalg.inv(M + g["acc"] * F @ Ea)
     n_x = n_q + 3 * n_mod
@@ -88,6 +85,13 @@ def state_matrix(
         A[iw, i_s] = -Ea @ Rs
         A[i_s, ix] = G
     return A
+
+
+def block_diag(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """[[a, 0], [0, b]] (scipy.linalg.block_diag of two blocks, without importing scipy)."""
+    out = np.zeros((a.shape[0] + b.shape[0], a.shape[1] + b.shape[1]))
+    out[: a.shape[0], : a.shape[1]], out[a.shape[0] :, a.shape[1] :] = a, b
+    return out
 
 
 def poles(A: np.ndarray, min_freq: float = 0.05) -> Poles:

@@ -1,7 +1,9 @@
-"""Stage of rule `simulate`: one coupled run (imports only what the run needs)."""
+"""Stages of rules `kernel` and `simulate`: compile the coupled loop once, then one coupled run
+per job (imports only what the run needs)."""
 
 from __future__ import annotations
 
+import time
 from pathlib import Path
 from typing import Any
 
@@ -24,3 +26,22 @@ def simulate_stage(
     meta["mesh"] = basis_meta.get("element_counts")
     io.save_npz(npz, result.arrays(), meta, compress=False, single=SINGLE)
     return meta
+
+
+def compile_stage(sections: dict[str, dict[str, Any]], marker: str | Path) -> float:
+    """Compile the coupled loop (``coupling.warm_up``) into numba's cache before the runs of a
+    fresh DAG, so that concurrent jobs load it instead of each compiling it; writes the time."""
+    from ..interaction.coupling import warm_up
+    from ..vehicle.control import build_controller
+    from ..vehicle.train import build_train
+
+    t0 = time.perf_counter()
+    train = build_train(sections["train"])
+    ctrl = build_controller(sections["electromagnet"], sections["controller"], train.static_force)
+    warm_up(train, ctrl, sections["simulation"])
+    seconds = time.perf_counter() - t0
+    Path(marker).parent.mkdir(parents=True, exist_ok=True)
+    Path(marker).write_text(
+        f"coupled loop compiled or loaded from the numba cache in {seconds:.2f} s\n"
+    )
+    return seconds

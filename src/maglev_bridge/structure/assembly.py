@@ -11,11 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from .elements import Section, beam_global, spring_uz
-
-UZ = 2
-RY = 4
-DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")
+from .elements import UZ, Section, beam_global, spring_uz
 
 
 @dataclass

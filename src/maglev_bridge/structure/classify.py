@@ -9,10 +9,16 @@ tracks together). Twins (the same local mode on the other track) are found by ``
 
 from __future__ import annotations
 
-import numpy as np
-import scipy.sparse as sp
+from typing import TYPE_CHECKING
 
-from .assembly import UZ, Mesh
+import numpy as np
+
+from .elements import UZ
+
+if TYPE_CHECKING:  # a coupled run imports this module: no scipy.sparse at start-up
+    import scipy.sparse as sp
+
+    from .assembly import Mesh
 
 ORDINAL = {1: "1st", 2: "2nd", 3: "3rd"}
 
@@ -24,6 +30,8 @@ def energy_share(M: sp.spmatrix, phi: np.ndarray, nodes: np.ndarray) -> np.ndarr
         return np.zeros(phi.shape[1])
     dofs = (6 * np.asarray(nodes)[:, None] + np.arange(6)).ravel()
     part = phi[dofs]
+    import scipy.sparse as sp
+
     return np.einsum("im,im->m", part, sp.csr_matrix(M)[dofs][:, dofs] @ part)
 
 

@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+DOF_NAMES = ("ux", "uy", "uz", "rx", "ry", "rz")  # per node
+UZ, RY = DOF_NAMES.index("uz"), DOF_NAMES.index("ry")
 # Local DOF indices of each action within the 12-DOF element vector.
 AXIAL = np.array([0, 6])
 TORSION = np.array([3, 9])

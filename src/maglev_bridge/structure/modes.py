@@ -21,8 +21,9 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 
-from .assembly import RY, UZ, Mesh, assemble, expand, free_dofs, reduce
+from .assembly import Mesh, assemble, expand, free_dofs, reduce
 from .classify import classify
+from .elements import RY, UZ
 
 DEGENERATE = 1e-9  # relative gap below which modes form a degenerate group (measured: 4e-16)
 START_SEED = 2019  # seed of the fixed ARPACK start vector

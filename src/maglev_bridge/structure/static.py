@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse.linalg as sla
 
-from .assembly import UZ, Mesh, assemble, expand, free_dofs, reduce
+from .assembly import Mesh, assemble, expand, free_dofs, reduce
+from .elements import UZ
 
 RY = 4
 
