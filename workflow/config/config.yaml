@@ -202,3 +202,4 @@ paper:                          # which cases the regenerated paper reads
   local_study_case: A_100       # published: seed Figs. 14-15 come from the model A run
   local_wavelengths: [7.2, 6.0, 4.2]   # m; published: seed Figs. 13-16
   single_mode_cases: {"7.2": A_100_L7.2, "6.0": A_100_L6.0, "4.2": A_100_L4.2}   # published: seed Fig. 16
+  fig14_wavelengths: [7.2, 4.2]  # m; published: seed Fig. 14 shows the 7.2 and 4.2 m modes

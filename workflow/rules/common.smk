@@ -13,6 +13,7 @@ from maglev_bridge.pipeline.cases import identified_name, variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.guards import run_size
+from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS, stems as figure_stems
 
 validate_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 
@@ -53,14 +54,11 @@ def study_cases(study):
 
 
 def study_targets():
-    """Table and figure of every study in the config."""
-    rules_of = {"speed_sweep": "speed_sweep", "irregularity": "irregularity",
-                "track_parameters": "track_parameters"}
-    out = []
-    for study in config.get("studies", {}):
-        name = rules_of[study]
-        out += [f"results/studies/{name}.csv", f"results/figures/study_{name}.png"]
-    return out
+    """Table and figure of every study in the config (the figure named by its rule)."""
+    rule_of = {"speed_sweep": "speed_sweep", "irregularity": "irregularity_study",
+               "track_parameters": "track_parameters"}
+    return [path for study in config.get("studies", {}) for path in (
+        f"results/studies/{study}.csv", f"results/figures/{FIGURE_SPECS[rule_of[study]].stem}.png")]
 
 
 def model_sections(wildcards):
@@ -107,10 +105,12 @@ def case_modal(wildcards):
 
 
 def figure(name):
-    """PNG (in the Snakemake report) and PDF of one figure, for a rule's output: **figure()."""
-    return {"png": report(f"results/figures/{name}.png", category="Figures",
+    """PNG (in the Snakemake report) and PDF of figure ``name`` of the registry
+    (``maglev_bridge.report.registry``), for a rule's output: **figure(rule name)."""
+    stem = FIGURE_SPECS[name].stem
+    return {"png": report(f"results/figures/{stem}.png", category="Figures",
                           caption="../report/figure.rst"),
-            "pdf": f"results/figures/{name}.pdf"}
+            "pdf": f"results/figures/{stem}.pdf"}
 
 
 def case_sim(model):
@@ -123,12 +123,6 @@ def single_mode_sims():
     return [f"results/sim/{c}.npz" for c in config["paper"]["single_mode_cases"].values()]
 
 
-FIGURES = [
-    "fig05_fe_models", "fig06_modal_distribution", "fig07_deflections",
-    "fig08_rail_local_deflection", "fig09_accelerations_20hz", "fig10_accelerations_80hz",
-    "fig11_force_gap", "fig11_force_gap_rail_ends", "fig12_force_spectra", "fig13_local_modes",
-    "fig14_local_mode_accelerations", "fig15_generalised_loads", "fig16_single_mode_force",
-]
 
 
 def comparison_cases():
@@ -166,7 +160,7 @@ def final_targets():
         *expand("results/modal/{model}.npz", model=MODELS),
         *expand("results/tables/modes_{model}.csv", model=["A", "B"]),
         "results/tables/table2.csv",
-        *[f"results/figures/{name}.{ext}" for name in FIGURES for ext in ("png", "pdf")],
+        *[f"results/figures/{stem}.{ext}" for stem in figure_stems("paper") for ext in ("png", "pdf")],
         *expand("results/sim/{case}.npz", case=CASES),
         *expand("results/metrics/{case}.json", case=CASES),
         "results/tables/table1.csv",
@@ -184,12 +178,11 @@ def identification_targets():
     out = ["results/identification/identified.yaml", "results/identification/fit.csv",
            "results/studies/convergence.csv"]
     if HAS_IDENTIFIED:
-        out += [f"results/figures/{name}_identified.png"
-                for name in ("fig10_accelerations_80hz", "fig12_force_spectra")]
+        out += [f"results/figures/{stem}.png" for stem in figure_stems("identified")]
     if "uq" in config:
         out += ["results/uq/samples.csv", "results/uq/bands.csv", "results/uq/indices.csv"]
         if HAS_IDENTIFIED:
-            out.append("results/figures/uq_forest.png")
+            out += [f"results/figures/{stem}.png" for stem in figure_stems("uq")]
     return out
 
 

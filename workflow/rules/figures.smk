@@ -1,5 +1,9 @@
-# One rule per paper figure, all through workflow/scripts/figure.py -> maglev_bridge.figures.<rule>;
-# the style file is an input so a style change redraws them.
+# One rule per figure, named as in maglev_bridge.report.registry.FIGURES (file stem, data and plot
+# function); all run workflow/scripts/figure.py. Inputs are passed by name to the figure's data
+# function, loaded (npz, json, csv, paper/reported.yaml); params too. The style file is an input,
+# so a style change redraws them.
+SPECTRA = {"resolution": config["metrics"]["spectrum_resolution"]}
+LOW, HIGH = config["metrics"]["lowpass"]
 
 
 # Fig. 5: the FE models A and B.
@@ -10,7 +14,7 @@ rule fig05:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig05_fe_models"),
+        **figure("fig05"),
     log:
         "results/logs/figures/fig05.log",
     script:
@@ -21,10 +25,11 @@ rule fig05:
 rule fig06:
     input:
         npz_a="results/modal/A.npz",
+        reported="paper/reported.yaml",
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig06_modal_distribution"),
+        **figure("fig06"),
     params:
         f_max=config["modal"]["fig06_f_max"],
         wavelengths=config["modal"]["fig13_wavelengths"],
@@ -42,7 +47,7 @@ rule fig07:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig07_deflections"),
+        **figure("fig07"),
     log:
         "results/logs/figures/fig07.log",
     script:
@@ -56,7 +61,7 @@ rule fig08:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig08_rail_local_deflection"),
+        **figure("fig08"),
     log:
         "results/logs/figures/fig08.log",
     script:
@@ -71,7 +76,11 @@ rule fig09:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig09_accelerations_20hz"),
+        **figure("fig09"),
+    params:
+        cutoff=LOW,
+        log_spectrum=False,
+        **SPECTRA,
     log:
         "results/logs/figures/fig09.log",
     script:
@@ -86,7 +95,11 @@ rule fig10:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig10_accelerations_80hz"),
+        **figure("fig10"),
+    params:
+        cutoff=HIGH,
+        log_spectrum=True,
+        **SPECTRA,
     log:
         "results/logs/figures/fig10.log",
     script:
@@ -101,7 +114,7 @@ rule fig11:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig11_force_gap"),
+        **figure("fig11"),
     log:
         "results/logs/figures/fig11.log",
     script:
@@ -113,10 +126,15 @@ rule fig12:
     input:
         sim_a=case_sim("A"),
         sim_b=case_sim("B"),
+        reported="paper/reported.yaml",
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig12_force_spectra"),
+        **figure("fig12"),
+    params:
+        cutoffs=[LOW, HIGH],
+        band=config["metrics"]["force_bands"]["local"],
+        **SPECTRA,
     log:
         "results/logs/figures/fig12.log",
     script:
@@ -130,7 +148,7 @@ rule fig13:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig13_local_modes"),
+        **figure("fig13"),
     params:
         wavelengths=config["modal"]["fig13_wavelengths"],
     log:
@@ -148,9 +166,9 @@ rule fig14:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig14_local_mode_accelerations"),
+        **figure("fig14"),
     params:
-        wavelengths=[7.2, 4.2],
+        wavelengths=config["paper"]["fig14_wavelengths"],
     log:
         "results/logs/figures/fig14.log",
     script:
@@ -166,7 +184,7 @@ rule fig15:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig15_generalised_loads"),
+        **figure("fig15"),
     log:
         "results/logs/figures/fig15.log",
     script:
@@ -181,8 +199,10 @@ rule fig16:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig16_single_mode_force"),
+        **figure("fig16"),
     params:
+        cutoff=HIGH,
+        **SPECTRA,
         labels=list(config["paper"]["single_mode_cases"]),
     log:
         "results/logs/figures/fig16.log",
@@ -198,7 +218,11 @@ rule fig10_identified:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig10_accelerations_80hz_identified"),
+        **figure("fig10_identified"),
+    params:
+        cutoff=HIGH,
+        log_spectrum=True,
+        **SPECTRA,
     log:
         "results/logs/figures/fig10_identified.log",
     script:
@@ -209,10 +233,15 @@ rule fig12_identified:
     input:
         sim_a=lambda w: f"results/sim/{identified_case(config['paper']['cases']['A'])}.npz",
         sim_b=lambda w: f"results/sim/{identified_case(config['paper']['cases']['B'])}.npz",
+        reported="paper/reported.yaml",
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig12_force_spectra_identified"),
+        **figure("fig12_identified"),
+    params:
+        cutoffs=[LOW, HIGH],
+        band=config["metrics"]["force_bands"]["local"],
+        **SPECTRA,
     log:
         "results/logs/figures/fig12_identified.log",
     script:
@@ -243,7 +272,7 @@ rule fig11_rail_ends:
         style=STYLE,
         code=FIGURE_CODE,
     output:
-        **figure("fig11_force_gap_rail_ends"),
+        **figure("fig11_rail_ends"),
     log:
         "results/logs/figures/fig11_rail_ends.log",
     script:

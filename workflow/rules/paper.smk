@@ -7,7 +7,7 @@ rule paper:
         differences="paper/differences.yaml",
         template="paper/template/offline/index.html.j2",
         comparison=rules.compare.output.csv,
-        figures=[f"results/figures/{name}.png" for name in FIGURES],
+        figures=[f"results/figures/{stem}.png" for stem in figure_stems("paper")],
         tables=["results/tables/table1.csv", "results/tables/table2.csv"],
         metrics=rules.modal_summary.output.json,
         local=rules.local_study.output.json,

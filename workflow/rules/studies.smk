@@ -10,7 +10,7 @@ rule speed_sweep:
         code=FIGURE_CODE,
     output:
         csv="results/studies/speed_sweep.csv",
-        **figure("study_speed_sweep"),
+        **figure("speed_sweep"),
     params:
         bridge=config["bridge"],
         track=config["track"],
@@ -29,7 +29,7 @@ rule irregularity_study:
         code=FIGURE_CODE,
     output:
         csv="results/studies/irregularity.csv",
-        **figure("study_irregularity"),
+        **figure("irregularity_study"),
     log:
         "results/logs/studies/irregularity.log",
     script:
@@ -45,7 +45,7 @@ rule track_parameters:
         code=FIGURE_CODE,
     output:
         csv="results/studies/track_parameters.csv",
-        **figure("study_track_parameters"),
+        **figure("track_parameters"),
     params:
         variants=TRACK_ROWS,
     log:

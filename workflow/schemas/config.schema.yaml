@@ -205,7 +205,7 @@ properties:
   paper:
     type: object
     additionalProperties: false
-    required: [cases, local_study_case, local_wavelengths, single_mode_cases]
+    required: [cases, local_study_case, local_wavelengths, single_mode_cases, fig14_wavelengths]
     properties:
       cases:
         type: object
@@ -215,6 +215,7 @@ properties:
         description: "the cases shown as model A and model B"
       local_study_case: {type: string, description: "the model-A case of Figs. 14-15"}
       local_wavelengths: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "local-mode wavelengths of Figs. 14-16 [m]"}
+      fig14_wavelengths: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "local-mode wavelengths drawn in Fig. 14 [m], a subset of local_wavelengths"}
       single_mode_cases: {type: object, additionalProperties: {type: string}, description: "wavelength -> case keeping that local mode only (Fig. 16)"}
 
   irregularity:

@@ -18,18 +18,8 @@ import numpy as np
 from ..structure.classify import mode_pair, select_by_wavelength
 from ..structure.shapes import line_shape
 from ..structure.track import modal_track
+from .passage import phase_masks
 from .signals import amplitude_spectrum, band_peak, lowpass
-
-PHASES = ("entering", "covering", "leaving")
-
-
-def phase_masks(nose: np.ndarray, span: float, train_length: float) -> dict[str, np.ndarray]:
-    """Time masks: nose on the span / train covering it / tail on it."""
-    return {
-        "entering": (nose > 0) & (nose <= span),
-        "covering": (nose > span) & (nose <= train_length),
-        "leaving": (nose > train_length) & (nose <= train_length + span),
-    }
 
 
 def study(

@@ -1,0 +1,91 @@
+"""Every figure by name: its file stem, its data function and its plot function.
+
+The figure rules of the workflow are named after the keys; ``results/figures/{stem}.{png,pdf}``
+is drawn as ``plot(**data(**loaded inputs, **params))`` (``pipeline.figures.figure_stage``).
+Rule ``all`` builds the figures of the groups its config asks for, and the Snakefile reads the
+stems from here. Functions are named as ``module.function`` within ``report`` and imported
+only when a figure is drawn, so reading the registry (every Snakemake start) costs nothing.
+A new figure is one entry here, its data function and one rule.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import partial
+from typing import Any
+
+
+@dataclass(frozen=True)
+class FigureSpec:
+    """One figure: ``data`` turns loaded results and params into ``plot``'s keyword arguments;
+    ``fixed`` are keyword arguments of ``data`` that the figure itself sets; ``group`` says
+    which targets it belongs to (paper, identified, study, uq)."""
+
+    stem: str
+    data: str
+    plot: str = "plotting.panels"
+    group: str = "paper"
+    fixed: tuple[tuple[str, Any], ...] = ()
+
+    def functions(self) -> tuple[Callable[..., dict[str, Any]], Callable[..., Any]]:
+        """(data, plot), imported."""
+        data, plot = (_resolve(name) for name in (self.data, self.plot))
+        return partial(data, **dict(self.fixed)), plot
+
+
+def _resolve(name: str) -> Callable[..., Any]:
+    module, function = name.rsplit(".", 1)
+    return getattr(importlib.import_module(f"{__package__}.{module}"), function)
+
+
+FIGURES: dict[str, FigureSpec] = {
+    "fig05": FigureSpec("fig05_fe_models", "model_figures.fe_models", "drawings.fe_models"),
+    "fig06": FigureSpec(
+        "fig06_modal_distribution",
+        "model_figures.modal_distribution",
+        "drawings.modal_distribution",
+    ),
+    "fig07": FigureSpec("fig07_deflections", "run_figures.deflections"),
+    "fig08": FigureSpec("fig08_rail_local_deflection", "run_figures.rail_local_deflection"),
+    "fig09": FigureSpec("fig09_accelerations_20hz", "run_figures.accelerations"),
+    "fig10": FigureSpec("fig10_accelerations_80hz", "run_figures.accelerations"),
+    "fig11": FigureSpec(
+        "fig11_force_gap", "run_figures.force_gap", fixed=(("labels", ("model A", "model B")),)
+    ),
+    "fig11_rail_ends": FigureSpec(
+        "fig11_force_gap_rail_ends",
+        "run_figures.force_gap",
+        fixed=(("labels", ("A, free rail ends", "A, continuous rail")),),
+    ),
+    "fig12": FigureSpec("fig12_force_spectra", "run_figures.force_spectra"),
+    "fig13": FigureSpec(
+        "fig13_local_modes", "model_figures.local_modes", "drawings.local_mode_shapes"
+    ),
+    "fig14": FigureSpec("fig14_local_mode_accelerations", "run_figures.local_mode_accelerations"),
+    "fig15": FigureSpec("fig15_generalised_loads", "run_figures.generalised_loads"),
+    "fig16": FigureSpec("fig16_single_mode_force", "run_figures.single_mode_force"),
+    "fig10_identified": FigureSpec(
+        "fig10_accelerations_80hz_identified", "run_figures.accelerations", group="identified"
+    ),
+    "fig12_identified": FigureSpec(
+        "fig12_force_spectra_identified", "run_figures.force_spectra", group="identified"
+    ),
+    "uq_forest": FigureSpec("uq_forest", "study_figures.uq_forest", "plotting.forest", "uq"),
+    "speed_sweep": FigureSpec("study_speed_sweep", "study_figures.speed_sweep", group="study"),
+    "irregularity_study": FigureSpec(
+        "study_irregularity", "study_figures.irregularity_spread", "plotting.spread", "study"
+    ),
+    "track_parameters": FigureSpec(
+        "study_track_parameters",
+        "study_figures.track_parameters",
+        "plotting.design_chart",
+        "study",
+    ),
+}
+
+
+def stems(group: str) -> list[str]:
+    """File stems of the figures of one group, in registry order."""
+    return [f.stem for f in FIGURES.values() if f.group == group]

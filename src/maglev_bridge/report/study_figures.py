@@ -1,0 +1,113 @@
+"""Data of the study figures (speed sweep, random irregularity, track parameters) and of the
+forest plot of the UQ: loaded tables in, the keyword arguments of ``plotting`` out."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+ACC = "acc. [m/s$^2$]"
+
+
+def _by_model(table: pd.DataFrame, column: str, scale=1.0, models=("A", "B"), what="bridge"):
+    """(speed [km/h], value, label) per model that has the column."""
+    lines = []
+    for m in models:
+        t = table[table["model"] == m]
+        if t[column].notna().any():
+            lines.append(
+                (t["speed_kmh"].to_numpy(), scale * t[column].to_numpy(), f"{what}, model {m}")
+            )
+    return lines
+
+
+def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, Any]:
+    """Responses against speed; dashed: resonance speeds f = v / lambda (``marks``)."""
+    t = csv
+
+    def rail(column):
+        return _by_model(t, column, models=("A",), what="F-rail")
+
+    rows = [
+        {
+            "lines": _by_model(t, "bridge_defl_max", 1e3),
+            "ylabel": "max deflection [mm]",
+            "vlines": [(v, label) for v, label in marks],
+            "title": "mid-span bridge deflection",
+        },
+        {"lines": _by_model(t, "daf"), "ylabel": "DAF [-]", "title": "dynamic amplification"},
+        {
+            "lines": _by_model(t, "bridge_acc20_max") + rail("rail_acc20_max"),
+            "ylabel": ACC,
+            "title": "max acceleration, 20 Hz low-pass",
+            "logy": True,
+        },
+        {
+            "lines": _by_model(t, "bridge_acc80_max") + rail("rail_acc80_max"),
+            "ylabel": ACC,
+            "logy": True,
+            "title": "max acceleration, 80 Hz low-pass",
+        },
+        {
+            "lines": _by_model(t, "force_std", what="force"),
+            "ylabel": "std [N]",
+            "title": "suspension-force fluctuation (leading point)",
+        },
+        {
+            "lines": _by_model(t, "gap_std", 1e3, what="gap"),
+            "ylabel": "std [mm]",
+            "title": "gap fluctuation (leading point)",
+        },
+    ]
+    for r in rows[1:]:
+        r["vlines"] = [(v, "") for v, _ in marks]
+    return {"rows": rows, "xlabel": "speed [km/h]", "height": 1.75}
+
+
+def irregularity_spread(csv: pd.DataFrame) -> dict[str, Any]:
+    """Each response on the smooth guideway (square) and per random profile (dots)."""
+    columns = [
+        ("bridge_defl_max", 1e3, "bridge defl. [mm]"),
+        ("bridge_acc20_max", 1.0, "bridge acc. 20 Hz [m/s$^2$]"),
+        ("bridge_acc80_max", 1.0, "bridge acc. 80 Hz [m/s$^2$]"),
+        ("rail_acc80_max", 1.0, "F-rail acc. 80 Hz [m/s$^2$]"),
+        ("force_std", 1.0, "force std [N]"),
+        ("gap_std", 1e3, "gap std [mm]"),
+    ]
+    return {"table": csv, "columns": columns}
+
+
+def track_parameters(csv: pd.DataFrame) -> dict[str, Any]:
+    """Design chart against fastener stiffness and rail-bed spacing."""
+    return {"table": csv}
+
+
+def uq_forest(
+    comparison: pd.DataFrame, bands: pd.DataFrame, reported: dict[str, dict[str, Any]]
+) -> dict[str, Any]:
+    """Every numeric reported value with a relative tolerance: ours / paper on the default and
+    the identified set and the 5-95 % band over the unknowns (results/uq/bands.csv)."""
+    table, band = comparison.set_index("id"), bands.set_index("id")
+    rows = []
+    for row_id, fact in reported.items():
+        paper = fact.get("value")
+        if not isinstance(paper, int | float) or "rel" not in fact["tolerance"]:
+            continue
+        tol = fact["tolerance"]["rel"]
+        have = row_id in band.index
+        rows.append(
+            {
+                "label": f"{row_id} ({fact.get('unit', '-')})",
+                "tol_lo": 1 - tol,
+                "tol_hi": 1 + tol,
+                "default": 1 + table.loc[row_id, "rel_error"],
+                "identified": 1 + table.loc[row_id, "rel_error_identified"],
+                "p05": band.loc[row_id, "p05"] / paper if have else np.nan,
+                "p95": band.loc[row_id, "p95"] / paper if have else np.nan,
+            }
+        )
+    return {"rows": rows}
