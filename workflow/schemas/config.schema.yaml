@@ -54,6 +54,7 @@ properties:
         required: [torsion_restrained]
         properties:
           torsion_restrained: {type: boolean, description: "torsional bearings at the girder ends"}
+          x: {type: array, minItems: 2, items: {type: number}, description: "bearing positions along every girder line [m], ascending; default [0, span]; more than two make a continuous girder"}
       restrain_in_plane: {type: boolean, description: "hold ux, uy, rz of girders and diaphragms (vertical study)"}
       damping:
         type: object

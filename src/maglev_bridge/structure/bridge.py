@@ -1,4 +1,5 @@
-"""FE mesh of the twin box-girder bridge, with (model A) or without (model B) the F-rail track.
+"""The paper's twin box-girder bridge, with (model A) or without (model B) the F-rail track, as a
+``description.Structure`` built from the config sections, and the checks of its positions.
 
 Geometry (model-reference §3.2): x along the span, y across, z up. Two girder lines at
 y = -s/2 (track 0) and y = +s/2 (track 1), s = track spacing, meshed at ``girder_dx``;
@@ -11,7 +12,8 @@ With ``rail_ends: continuous`` the F-rail runs on ``approach_length`` beyond bot
 free rail ends lie on the approaches, not on the span.
 
 Restraints: the girders are simply supported with torsional bearings (uz, uy, rx held at
-both ends, ux at x = 0), as §10 of the model reference requires. The study is vertical, so the
+both ends, ux at x = 0), as §10 of the model reference requires; ``supports.x`` moves or adds
+bearings (a continuous girder over several spans). The study is vertical, so the
 F-rail line keeps only (uz, ry); with ``restrain_in_plane`` the girders and diaphragms keep only
 the out-of-plane grillage DOFs (uz, rx, ry) as well. Every member lies in the plane z = 0 with
 symmetric sections, so in-plane and out-of-plane motions decouple exactly: the restraint removes
@@ -25,10 +27,10 @@ from typing import Any
 import numpy as np
 
 from .assembly import Mesh
+from .description import Beds, Cross, Line, Structure, Support, mesh
 from .elements import Section
 
 MODELS = ("A", "B")
-IN_PLANE = [0, 1, 5]  # ux, uy, rz
 
 
 def _grid(start: float, stop: float, dx: float, what: str) -> np.ndarray:
@@ -36,13 +38,6 @@ def _grid(start: float, stop: float, dx: float, what: str) -> np.ndarray:
     if n < 1 or abs(n * dx - (stop - start)) > 1e-9:
         raise ValueError(f"{what}: length {stop - start} m is not a multiple of {dx} m")
     return np.linspace(start, stop, n + 1)
-
-
-def _index_of(x_grid: np.ndarray, x: float, what: str) -> int:
-    i = int(np.argmin(np.abs(x_grid - x)))
-    if abs(x_grid[i] - x) > 1e-9:
-        raise ValueError(f"{what} at x = {x} m does not fall on a girder node")
-    return i
 
 
 def girder_section(bridge: dict[str, Any], extra_mass: float = 0.0) -> Section:
@@ -142,6 +137,15 @@ def geometry_problems(
                 "(bridge.span)",
             )
         )
+    xs = bridge["supports"].get("x", [0.0, span])
+    if any(x < -1e-9 or x > span + 1e-9 or not _on_grid(x, dx) for x in xs) or xs != sorted(xs):
+        out.append(
+            (
+                "bridge",
+                "supports.x",
+                f"{xs} m: bearings must be ascending girder nodes on the {span} m span",
+            )
+        )
     if model != "A":
         return out
     (x0, x1), s, rdx = track["rail_x"], track["support_spacing"], track["rail_dx"]
@@ -172,106 +176,47 @@ def geometry_problems(
     return out
 
 
-def build_mesh(bridge: dict[str, Any], track: dict[str, Any], model: str) -> Mesh:
-    """Mesh of model ``A`` (train-track-bridge) or ``B`` (train-bridge) from config sections."""
+def supports(bridge: dict[str, Any], n_lines: int) -> list[Support]:
+    """Bearings of every girder line at ``supports.x`` (default: both ends): uy and uz held,
+    rx with torsional bearings, ux at the first (the fixed bearing)."""
+    xs = bridge["supports"].get("x", [0.0, bridge["span"]])
+    held = ("uy", "uz", "rx") if bridge["supports"]["torsion_restrained"] else ("uy", "uz")
+    return [
+        Support(k, float(x), (("ux",) if i == 0 else ()) + held)
+        for k in range(n_lines)
+        for i, x in enumerate(xs)
+    ]
+
+
+def describe(bridge: dict[str, Any], track: dict[str, Any], model: str) -> Structure:
+    """The paper's bridge as a ``description.Structure``: model ``A`` (train-track-bridge) or
+    ``B`` (train-bridge, the F-rail's mass lumped on the girders) from config sections."""
     if model not in MODELS:
         raise ValueError(f"model must be one of {MODELS}, got {model!r}")
     span, spacing = bridge["span"], bridge["track_spacing"]
     x_g = _grid(0.0, span, bridge["mesh"]["girder_dx"], "girder")
-    y_lines = np.array([-spacing / 2, spacing / 2])
-    up = np.array([0.0, 0.0, 1.0])
-
-    nodes: list[np.ndarray] = []
-    beams: list[tuple[int, int, int, int]] = []  # (n1, n2, section, group)
-    node_sets: dict[str, np.ndarray] = {}
-
-    def add_nodes(xyz: np.ndarray) -> np.ndarray:
-        start = sum(len(n) for n in nodes)
-        nodes.append(xyz)
-        return np.arange(start, start + len(xyz))
-
-    def add_line(idx: np.ndarray, section: int, group: int) -> None:
-        beams.extend((a, b, section, group) for a, b in zip(idx[:-1], idx[1:], strict=True))
-
+    y_lines = [-spacing / 2, spacing / 2]
     extra = bridge["model_B_extra_dead_load"] if model == "B" else 0.0
-    sections = [girder_section(bridge, extra), diaphragm_section(bridge)]
-    groups = ["girder", "diaphragm"]
-    for k, y in enumerate(y_lines):
-        idx = add_nodes(np.column_stack([x_g, np.full_like(x_g, y), np.zeros_like(x_g)]))
-        node_sets[f"girder_{k}"] = idx
-        add_line(idx, 0, 0)
-
-    y_d = _grid(y_lines[0], y_lines[1], bridge["mesh"]["diaphragm_dx"], "diaphragm")
-    diaphragm_nodes = []
-    for xd in bridge["diaphragm"]["x"]:
-        i = _index_of(x_g, xd, "diaphragm")
-        inner = add_nodes(np.column_stack([np.full(len(y_d) - 2, xd), y_d[1:-1], 0 * y_d[1:-1]]))
-        diaphragm_nodes.append(inner)
-        line = np.r_[node_sets["girder_0"][i], inner, node_sets["girder_1"][i]]
-        add_line(line, 1, 1)
-    node_sets["diaphragm"] = np.concatenate(diaphragm_nodes) if diaphragm_nodes else np.zeros(0)
-
-    springs: list[tuple[int, int]] = []
+    girder = girder_section(bridge, extra)
+    lines = [Line("girder", x_g, y, 0.0, girder) for y in y_lines]
+    y_d = _grid(y_lines[0], y_lines[1], bridge["mesh"]["diaphragm_dx"], "diaphragm")[1:-1]
+    dia = diaphragm_section(bridge)
+    crosses = [Cross(float(x), (0, 1), y_d, dia) for x in bridge["diaphragm"]["x"]]
+    beds = []
     if model == "A":
-        sections.append(rail_section(track))
-        groups.append("rail")
         x0, x1 = track["rail_x"]
         if track.get("rail_ends", "free") == "continuous":  # on over rigid approach beds
             x0, x1 = x0 - track["approach_length"], x1 + track["approach_length"]
         x_r = _grid(x0, x1, track["rail_dx"], "F-rail")
         x_s = _grid(x0, x1, track["support_spacing"], "F-rail supports")
-        on_span = (x_s >= -1e-9) & (x_s <= span + 1e-9)
-        ground = add_nodes(np.column_stack([x_s[~on_span], np.zeros((int((~on_span).sum()), 2))]))
-        node_sets["ground"] = ground
-        for k, y in enumerate(y_lines):
-            z = np.full_like(x_r, track["rail_height"])
-            idx = add_nodes(np.column_stack([x_r, np.full_like(x_r, y), z]))
-            node_sets[f"rail_{k}"] = idx
-            add_line(idx, 2, 2)
-            bed = iter(ground)
-            for xs, girder_bed in zip(x_s, on_span, strict=True):
-                ir = int(np.argmin(np.abs(x_r - xs)))
-                if abs(x_r[ir] - xs) > 1e-9:
-                    raise ValueError(f"rail bed at x = {xs} m does not fall on an F-rail node")
-                below = (
-                    node_sets[f"girder_{k}"][_index_of(x_g, xs, "rail bed")]
-                    if girder_bed
-                    else next(bed)
-                )
-                springs.append((idx[ir], below))
-
-    xyz = np.vstack(nodes)
-    b = np.array(beams, dtype=int)
-    mesh = Mesh(
-        nodes=xyz,
-        beams=b[:, :2],
-        beam_section=b[:, 2],
-        beam_up=np.tile(up, (len(b), 1)),
-        beam_group=b[:, 3],
-        sections=sections,
-        group_names=groups,
-        springs=np.array(springs, dtype=int).reshape(-1, 2),
-        spring_k=np.full(len(springs), track["k_support"] if springs else 0.0),
-        spring_c=np.full(len(springs), track.get("fastener_damping", 0.0) if springs else 0.0),
-        node_sets=node_sets,
-    )
-    _apply_restraints(mesh, bridge)
-    return mesh
+        rail = rail_section(track)
+        lines += [Line("rail", x_r, y, track["rail_height"], rail) for y in y_lines]
+        k, c = track["k_support"], track.get("fastener_damping", 0.0)
+        beds = [Beds(j, j, x_s, k, c) for j in range(len(y_lines))]
+    planar = bridge["restrain_in_plane"]
+    return Structure(lines, supports(bridge, len(y_lines)), crosses, beds, planar)
 
 
-def _apply_restraints(mesh: Mesh, bridge: dict[str, Any]) -> None:
-    fixed = mesh.fixed
-    for k in (0, 1):
-        line = mesh.node_sets[f"girder_{k}"]
-        for end in (line[0], line[-1]):
-            fixed[end, [1, 2]] = True  # uy, uz: simple support
-            if bridge["supports"]["torsion_restrained"]:
-                fixed[end, 3] = True  # rx: torsional bearing
-        fixed[line[0], 0] = True  # ux: fixed bearing at x = 0
-    if bridge["restrain_in_plane"]:
-        structure = np.r_[mesh.node_sets["girder_0"], mesh.node_sets["girder_1"]]
-        fixed[np.r_[structure, mesh.node_sets["diaphragm"]].astype(int)[:, None], IN_PLANE] = True
-    fixed[mesh.node_sets.get("ground", np.zeros(0, int))] = True  # rigid approach beds
-    for name, idx in mesh.node_sets.items():
-        if name.startswith("rail_"):
-            fixed[idx[:, None], [0, 1, 3, 5]] = True  # F-rail keeps uz and ry only
+def build_mesh(bridge: dict[str, Any], track: dict[str, Any], model: str) -> Mesh:
+    """FE mesh of model ``A`` or ``B`` from config sections (``describe``, then ``mesh``)."""
+    return mesh(describe(bridge, track, model))

@@ -81,7 +81,9 @@ def describe_global(w_lines: np.ndarray, vertical_share: float, diaphragm_share:
     significant = main[np.abs(main) > 0.05 * np.abs(main).max()]
     n_half = 1 + int(np.sum(np.diff(np.sign(significant)) != 0))
     ratio = energy.min() / energy.max()
-    if ratio < 0.05:
+    if len(w_lines) == 1:
+        pairing = "single girder"
+    elif ratio < 0.05:
         pairing = "one girder"
     elif np.dot(w_lines[0], w_lines[1]) > 0:
         pairing = "girders in phase"
