@@ -39,6 +39,15 @@ differences = yaml.safe_load((ROOT / "paper/differences.yaml").read_text())
 table1 = pd.read_csv(RES / "tables/table1.csv")
 table2 = pd.read_csv(RES / "tables/table2.csv")
 mm, kn = 1e3, 1e-3
+REPORTED = io.reported_rows(ROOT / "paper/reported.yaml")  # the paper's values, typed once
+
+
+def paper(*ids):
+    """The paper's value(s) of reported rows, as printed (e.g. '1.85 / 1.87')."""
+    return " / ".join(f"{REPORTED[i]['value']:g}" for i in ids)
+
+
+lo, hi = REPORTED["local_band"]["value"]
 
 
 def figure(name, caption):
@@ -135,34 +144,42 @@ if conv_path.exists():
 shown = table1[table1["parameter"].str.match(r"(bridge|track|train|electromagnet|controller)\.")]
 table(shown)
 
-# %% [markdown]
-# ### The inferred parameters that matter most
-#
-# * **Span 25 m**: the only span that yields the reported 382 and 744 elements with 0.2 m girder
-#   elements, 5 m diaphragm spacing and 1.2 m rail beds.
-# * **Fastener stiffness 60 MN/m per rail bed**: the printed "120 kN/m" would let the F-rail sag
-#   about 0.2 m and bounce at 3 Hz; 60 MN/m with 270 kg/m of track gives the 55-75 Hz local band
-#   and the ~0.47 mm local deflection the paper reports.
-# * **Girder section** (5000 kg/m, I = 1.306 m^4, shear area 1.0 m^2): calibrated to the 7 Hz
-#   fundamental with Timoshenko shear; the diaphragm's effective depth (0.6 m) sets the load
-#   sharing behind the 1.87 mm deflection.
-# * **Train and controller**: masses from a 33 t loaded car; air springs for a 1.69 Hz body bounce
-#   (the Fig. 12 peak); k_p c0/i0 = 1.3; a 50 Hz observer. Magnets of 0.8 m fill the 3.2 m
-#   module pitch, as the uniform load model implies.
+# %% tags=["remove-input"]
+br, tr, tn, em = cfg["bridge"], cfg["track"], cfg["train"], cfg["electromagnet"]
+display(Markdown(
+    "### The inferred parameters that matter most\n\n"
+    f"* **Span {br['span']:g} m**: the only span that yields the reported "
+    f"{paper('elements_B')} and {paper('elements_A')} elements with "
+    f"{br['mesh']['girder_dx']:g} m girder elements, {br['diaphragm']['x'][1]:g} m diaphragm "
+    f"spacing and {tr['support_spacing']:g} m rail beds.\n"
+    f"* **Fastener stiffness {tr['k_support'] / 1e6:g} MN/m per rail bed**: the printed "
+    "\"120 kN/m\" would let the F-rail sag about 0.2 m and bounce at 3 Hz; "
+    f"{tr['k_support'] / 1e6:g} MN/m with {tr['m_track']:g} kg/m of track gives the "
+    f"{lo:g}-{hi:g} Hz local band and the ~{paper('rail_local_defl_A')} mm local deflection the "
+    "paper reports.\n"
+    f"* **Girder section** ({br['girder']['mass']:g} kg/m, I = {br['girder']['I_vertical']:g} m^4, "
+    f"shear area {br['girder']['shear_area_vertical']:g} m^2): calibrated to the "
+    f"{paper('f1_model_A')} Hz fundamental with Timoshenko shear; the diaphragm's effective depth "
+    f"({br['diaphragm']['depth']:g} m) sets the load sharing behind the "
+    f"{paper('bridge_defl_B')} mm deflection.\n"
+    "* **Train and controller**: masses, air springs and gains of the model reference (Table 1 "
+    f"above); the body bounce lies at the Fig. 12 peak ({paper('force_peak_1p7')} Hz). Magnets "
+    f"of {tn['l_s']:g} m fill the {tn['module_pitch']:g} m module pitch, as the uniform "
+    "load model implies."))
 
 # %% [markdown]
 # ## 3. Modal analysis
 
 # %% tags=["remove-input"]
 figure("fig05_fe_models", f"Fig. 5. FE models: A has {modal['elements_A']} elements, B "
-       f"{modal['elements_B']} (paper: 744 and 382).")
+       f"{modal['elements_B']} (paper: {paper('elements_A', 'elements_B')}).")
 display(Markdown(
     f"The fundamental vertical bending frequency is {modal['f1_A']:.3f} Hz in model A and "
-    f"{modal['f1_B']:.3f} Hz in model B (paper: 7 Hz). The lowest F-rail local mode is at "
+    f"{modal['f1_B']:.3f} Hz in model B (paper: {paper('f1_model_A')} Hz). The lowest F-rail local mode is at "
     f"{modal['first_local']:.1f} Hz; the {modal['n_local_below']} local modes below "
     f"{modal['band_below']:.0f} Hz span {modal['local_band'][0]:.1f}-"
     f"{modal['local_band'][1]:.1f} Hz, densest between 64 and 74 Hz; no bridge mode lies in "
-    "55-75 Hz."))
+    f"{lo:g}-{hi:g} Hz."))
 table(table2)
 display(Markdown("*Table 2. Typical overall modes of A and B and six local F-rail modes of A.*"))
 figure("fig06_modal_distribution", "Fig. 6. Modal distribution of model A within 100 Hz.")
@@ -175,20 +192,21 @@ figure("fig13_local_modes", "Fig. 13. Local F-rail modes (F-rail relative to the
 # %% tags=["remove-input"]
 display(Markdown(
     f"**Deflections.** The mid-span bridge deflection is {A['bridge_defl_max'] * mm:.3f} mm in A "
-    f"and {B['bridge_defl_max'] * mm:.3f} mm in B (paper 1.85 / 1.87 mm). The F-rail deflects "
-    f"{A['rail_defl_max'] * mm:.3f} mm overall (paper 2.290 mm), of which "
+    f"and {B['bridge_defl_max'] * mm:.3f} mm in B (paper {paper("bridge_defl_A", "bridge_defl_B")} mm). The F-rail deflects "
+    f"{A['rail_defl_max'] * mm:.3f} mm overall (paper {paper("rail_defl_A")} mm), of which "
     f"{A['rail_local_defl_max'] * mm:.3f} mm, {100 * A['rail_local_share']:.1f} %, is its local "
-    "deformation (paper 0.467 mm, 20.4 %)."))
+    f"deformation (paper {paper('rail_local_defl_A')} mm, {paper('rail_local_share')} %)."))
 figure("fig07_deflections", "Fig. 7. Mid-span dynamic deflections of the F-rail and the bridges.")
 figure("fig08_rail_local_deflection", "Fig. 8. Local deflection of the F-rail (F-rail minus girder).")
 display(Markdown(
     f"**Accelerations.** After a 20 Hz low-pass the bridge reaches "
     f"{A['bridge_acc20_max']:.4f} m/s² in A and {B['bridge_acc20_max']:.4f} m/s² in B (paper "
-    f"0.031 / 0.024), the F-rail {A['rail_acc20_max']:.3f} m/s² (paper 0.110). The bridge "
+    f"{paper('bridge_acc20_A', 'bridge_acc20_B')}), the F-rail {A['rail_acc20_max']:.3f} m/s² "
+    f"(paper {paper('rail_acc20_A')}). The bridge "
     f"spectrum peaks at {A['bridge_acc_fundamental_freq']:.2f} Hz (A) and "
     f"{B['bridge_acc_fundamental_freq']:.2f} Hz (B), the first bending mode, larger in A. After "
     f"an 80 Hz low-pass: bridge {A['bridge_acc80_max']:.3f} (A) and {B['bridge_acc80_max']:.4f} "
-    f"m/s² (B), F-rail {A['rail_acc80_max']:.2f} m/s² (paper 0.147, 0.048, 1.225): model A has "
+    f"m/s² (B), F-rail {A['rail_acc80_max']:.2f} m/s² (paper {paper('bridge_acc80_A', 'bridge_acc80_B', 'rail_acc80_A')}): model A has "
     f"a distinct peak at {A['bridge_acc_local_freq']:.1f} Hz, model B none."))
 figure("fig09_accelerations_20hz", "Fig. 9. Accelerations after a 20 Hz low-pass and their spectra.")
 figure("fig10_accelerations_80hz", "Fig. 10. Accelerations after an 80 Hz low-pass and their spectra.")
@@ -198,7 +216,7 @@ display(Markdown(
     f"deviations {A['force_std']:.1f} / {B['force_std']:.1f} N and {A['gap_std'] * 1e6:.1f} / "
     f"{B['gap_std'] * 1e6:.1f} µm (A / B). The force spectrum peaks at "
     f"{A['force_low_freq']:.2f} Hz (A) and {B['force_low_freq']:.2f} Hz (B), the car-body "
-    f"bounce (paper 1.7 Hz); in model A's F-rail band the largest force line is at "
+    f"bounce (paper {paper('force_peak_1p7')} Hz); in model A's F-rail band the largest force line is at "
     f"{A['force_local_freq']:.1f} Hz ({A['force_local_amp']:.2f} N, "
     f"{A['force_local_prominence']:.1f}x its neighbourhood)."))
 figure("fig11_force_gap", "Fig. 11. Suspension force and gap in time.")
@@ -207,8 +225,8 @@ cont_path = RES / "metrics/A_cont_100.json"
 if cont_path.exists():
     cont = io.load_json(cont_path)
     display(Markdown(
-        "**Rail ends.** The FE model's F-rail ends at 0.6 and 24.6 m on the span (the 744 "
-        "elements imply it). Run again with the rail continuing over rigid approach beds "
+        f"**Rail ends.** The FE model's F-rail ends at {cfg['track']['rail_x'][0]:g} and "
+        f"{cfg['track']['rail_x'][1]:g} m on the span (the {paper('elements_A')} elements imply it). Run again with the rail continuing over rigid approach beds "
         "(`track.rail_ends: continuous`), model A's leading-point force fluctuates with standard "
         f"deviation {cont['force_std']:.1f} N instead of {A['force_std']:.1f} N, its bridge "
         f"acceleration after the 20 Hz low-pass is {cont['bridge_acc20_max']:.4f} instead of "
@@ -239,7 +257,7 @@ display(Markdown(
     "load is small; entering and leaving, the load front sweeps the lobes and the mode responds "
     "at f = v/λ (eq. 10), e.g. "
     f"{local['wavelengths']['7.2']['rail_acc_peak_freq']:.2f} Hz for the 7.2 m mode (paper "
-    f"3.81 Hz, v/λ = {local['wavelengths']['7.2']['excitation_freq_nominal']:.2f} Hz)."))
+    f"{paper('rail_acc_peak_7p2')} Hz, v/λ = {local['wavelengths']['7.2']['excitation_freq_nominal']:.2f} Hz)."))
 figure("fig14_local_mode_accelerations", "Fig. 14. F-rail acceleration carried by the 7.2 and "
        "4.2 m local modes (20 Hz low-pass) and its spectrum; dashed: v/λ.")
 figure("fig15_generalised_loads", "Fig. 15. Generalised loads of the local modes (20 Hz low-pass).")
@@ -265,7 +283,7 @@ if "identified" in ident_cmp:
         "above all on how the magnet forces are applied (section 8): after the 80 Hz low-pass "
         f"the bridge of model A reaches {A['bridge_acc80_max']:.3f} m/s² with forces spread over "
         f"the magnets and {ident_cmp.loc['bridge_acc80_A', 'identified']} m/s² with point forces "
-        "and the identified damping (paper 0.147)."))
+        f"and the identified damping (paper {paper('bridge_acc80_A')})."))
 
 # %% [markdown]
 # ## 7. Extended studies
@@ -372,7 +390,7 @@ if ident_path.exists():
         "Over the whole design, the spread load reaches at most "
         f"{by_model.loc['spread', 'bridge_acc80_A']:.3f} m/s² (bridge) and "
         f"{by_model.loc['spread', 'rail_acc80_A']:.2f} m/s² (F-rail) after the 80 Hz low-pass "
-        "(paper 0.147 and 1.225): spreading each force over 0.7-0.8 m filters out rail-bed "
+        f"(paper {paper('bridge_acc80_A', 'rail_acc80_A')}): spreading each force over 0.7-0.8 m filters out rail-bed "
         "passing (harmonic k of v/1.2 m by sinc(π k l_s / 1.2 m)), so the paper's 80 Hz values "
         "need point forces, as eq. (7) is printed."))
     from maglev_bridge.analysis.signals import amplitude_spectrum, band_peak, lowpass

@@ -8,7 +8,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from maglev_bridge.analysis.compare import UNIT_SCALE
 from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline import io
 from maglev_bridge.structure.bridge import build_mesh
 from maglev_bridge.structure.modes import extract
 
@@ -19,6 +21,18 @@ CONFIG = ROOT / "workflow" / "config" / "config.yaml"
 @pytest.fixture(scope="session")
 def config():
     return cfg.load(CONFIG)
+
+
+REPORTED = io.reported_rows(ROOT / "paper" / "reported.yaml")  # the paper's values, typed once
+
+
+def reported(row_id: str, si: float):
+    """``si`` (an SI value of ours) converted to the unit of reported row ``row_id`` and wrapped
+    for ``==`` against the paper's value within the row's tolerance (rel or abs)."""
+    row = REPORTED[row_id]
+    tol, ours = row["tolerance"], si * UNIT_SCALE[row.get("unit")]
+    expected = pytest.approx(row["value"], rel=tol.get("rel"), abs=tol.get("abs"))
+    return ours, expected
 
 
 @pytest.fixture(scope="session")

@@ -5,15 +5,17 @@ import copy
 import numpy as np
 import pytest
 
+from conftest import REPORTED
 from maglev_bridge.pipeline import config as cfg
 from maglev_bridge.structure.assembly import assemble
 from maglev_bridge.structure.bridge import build_mesh
 
 
-@pytest.mark.parametrize("model,count", [("A", 744), ("B", 382)])
-def test_element_counts_match_the_paper(config, model, count):
-    """Fig. 5: 744 elements in model A, 382 in model B."""
-    assert build_mesh(config["bridge"], config["track"], model).element_counts()["total"] == count
+@pytest.mark.parametrize("model", ["A", "B"])
+def test_element_counts_match_the_paper(config, model):
+    """Fig. 5: the element counts of models A and B (paper/reported.yaml)."""
+    count = build_mesh(config["bridge"], config["track"], model).element_counts()["total"]
+    assert count == REPORTED[f"elements_{model}"]["value"]
 
 
 def test_model_b_carries_the_track_mass_as_dead_load(config):

@@ -1,8 +1,10 @@
-"""Issue-3 targets at 100 km/h on the default config (reported-values.yaml tolerances)."""
+"""Issue-3 targets at 100 km/h on the default config: the paper's values and tolerances from
+paper/reported.yaml, ours from the in-process runs (``runner.run_case``)."""
 
 import numpy as np
 import pytest
 
+from conftest import reported
 from maglev_bridge.analysis import signals
 
 
@@ -11,18 +13,23 @@ def leading_force_spectrum(run, f0):
     return signals.amplitude_spectrum(run["force"][0], dt, resolution=0.01, baseline=f0)
 
 
-@pytest.mark.parametrize("model,paper", [("A", 1.85e-3), ("B", 1.87e-3)])
-def test_midspan_bridge_deflection(default_runs, model, paper):
-    assert default_runs[model]["bridge_disp"].max() == pytest.approx(paper, rel=0.10)
+@pytest.mark.parametrize("model", ["A", "B"])
+def test_midspan_bridge_deflection(default_runs, model):
+    ours, paper = reported(f"bridge_defl_{model}", default_runs[model]["bridge_disp"].max())
+    assert ours == paper
 
 
 def test_rail_deflection_and_its_local_part(default_runs):
     r = default_runs["A"]
     overall = r["rail_disp"].max()
     local = (r["rail_disp"] - r["bridge_disp"]).max()
-    assert overall == pytest.approx(2.290e-3, rel=0.10)
-    assert local == pytest.approx(0.467e-3, rel=0.15)
-    assert 100 * local / overall == pytest.approx(20.4, abs=3.0)
+    for row_id, value in (
+        ("rail_defl_A", overall),
+        ("rail_local_defl_A", local),
+        ("rail_local_share", local / overall),
+    ):
+        ours, paper = reported(row_id, value)
+        assert ours == paper, row_id
     assert overall > r["bridge_disp"].max()
 
 
@@ -38,9 +45,10 @@ def test_force_and_gap_fluctuate_around_rated_values_more_in_a(default_runs, veh
 
 @pytest.mark.parametrize("model", ["A", "B"])
 def test_force_spectrum_peaks_near_body_bounce(default_runs, vehicle, model):
-    """Fig. 12: peak at 1.7 Hz (+-0.3) in the leading force point's spectrum."""
+    """Fig. 12: the low peak of the leading force point's spectrum (row force_peak_1p7)."""
     f, a = leading_force_spectrum(default_runs[model], vehicle[0].static_force)
-    assert signals.band_peak(f, a, (0.5, 20.0))[0] == pytest.approx(1.7, abs=0.3)
+    ours, paper = reported("force_peak_1p7", signals.band_peak(f, a, (0.5, 20.0))[0])
+    assert ours == paper
 
 
 def test_force_low_peak_larger_in_a(default_runs, vehicle):
