@@ -1,5 +1,6 @@
-"""Shared fixtures: the default configuration, the modal bases of models A and B, and the
-comparison table of the up-to-date default DAG."""
+"""Shared fixtures of the verification ladder (closed_form/, physics/, reproduction/, workflow/):
+the default configuration, the paper's reported values, the modal bases of models A and B, the
+default runs, and the comparison table of the up-to-date default DAG."""
 
 import subprocess
 import sys
@@ -160,8 +161,21 @@ def smoke_run(tmp_path_factory):
     return workdir
 
 
+LADDER = ("closed_form", "physics", "reproduction", "workflow")  # the rungs, in running order
+
+
 def pytest_collection_modifyitems(items):
-    """The SLURM scale-out test runs last: once slurm is installed and its daemons stopped,
-    every Snakemake start waits ~10 s for `scontrol` (the slurm executor plugin asks it at
-    import), which would slow every later workflow test."""
-    items.sort(key=lambda item: item.nodeid.startswith("tests/test_slurm.py"))
+    """The verification ladder: every test is marked with its rung (its directory) and runs
+    rung by rung, closed forms first. The SLURM scale-out test runs last: once slurm is
+    installed and its daemons stopped, every Snakemake start waits ~10 s for `scontrol` (the
+    slurm executor plugin asks it at import), which would slow every later workflow test."""
+    for item in items:
+        rung = Path(item.path).parent.name
+        if rung in LADDER:
+            item.add_marker(getattr(pytest.mark, rung))
+
+    def order(item):
+        rung = Path(item.path).parent.name
+        return (LADDER.index(rung) if rung in LADDER else -1, item.path.name == "test_slurm.py")
+
+    items.sort(key=order)

@@ -14,7 +14,7 @@ from conftest import REPORTED, reported
 from maglev_bridge.structure.classify import select_by_wavelength
 
 # the reasons are the report's (paper/differences.yaml), so test and report cannot disagree
-WHY = yaml.safe_load((Path(__file__).resolve().parents[1] / "paper/differences.yaml").read_text())
+WHY = yaml.safe_load((Path(__file__).resolve().parents[2] / "paper/differences.yaml").read_text())
 
 
 def local_freqs(basis, below=np.inf):

@@ -19,7 +19,6 @@ from conftest import SMOKE as SMOKE_ARGS
 from conftest import SMOKE_TARGETS, scratch, snakemake_in
 
 TARGETS, SMOKE = SMOKE_TARGETS, SMOKE_ARGS
-pytestmark = pytest.mark.workflow
 
 
 def command(*args: str) -> list[str]:

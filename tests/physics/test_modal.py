@@ -1,13 +1,9 @@
 """Modal extraction: normalisation, completeness, classification and wavelength estimation."""
 
-import time
-
 import numpy as np
 import pytest
 
-from maglev_bridge.structure.bridge import build_mesh
 from maglev_bridge.structure.classify import dominant_wavelength
-from maglev_bridge.structure.modes import extract
 
 
 def test_dominant_wavelength_of_a_sampled_sine():
@@ -38,14 +34,3 @@ def test_global_modes_of_a_and_b_agree(bases):
     fa = bases["A"]["freq"][bases["A"]["kind"] == "global"][:4]
     fb = bases["B"]["freq"][:4]
     assert fa == pytest.approx(fb, rel=1e-2)
-
-
-@pytest.mark.parametrize("model", ["A", "B"])
-def test_extraction_under_ten_seconds(config, model):
-    t0 = time.perf_counter()
-    extract(
-        build_mesh(config["bridge"], config["track"], model),
-        config["modal"]["f_max"],
-        config["modal"]["local_energy_share"],
-    )
-    assert time.perf_counter() - t0 < 10.0

@@ -15,7 +15,7 @@ from maglev_bridge.analysis import identification as ident
 from maglev_bridge.analysis import uq
 from maglev_bridge.pipeline import config as cfg
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture()

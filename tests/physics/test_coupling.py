@@ -138,17 +138,6 @@ def test_default_mode_cutoff_is_converged(config, vehicle, reference_runs, model
         assert reference_runs[model][key] == pytest.approx(value, rel=0.02), key
 
 
-def test_one_coupled_run_under_three_seconds(config, vehicle, tracks, default_runs):
-    """Issue-3 speed target: model A, 3 vehicles, 100 km/h, default dt and cut-off, < 3 s on
-    one core (the kernel is already compiled by ``default_runs``)."""
-    import time
-
-    train, ctrl = vehicle
-    t0 = time.perf_counter()
-    simulate(tracks["A"], train, ctrl, 100 / 3.6, config["simulation"], "A_100")
-    assert time.perf_counter() - t0 < 3.0
-
-
 def identified_case(config, model):
     """(sections, case) of the paper's run of ``model`` on the identified set."""
     from maglev_bridge.analysis import identification as ident

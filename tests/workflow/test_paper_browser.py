@@ -14,13 +14,12 @@ from pathlib import Path
 import pytest
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 PAPER = ROOT / "results/paper/paper.html"
 CHROMIUM, DRIVER = shutil.which("chromium"), shutil.which("chromedriver")
 REQUIRED = os.environ.get("MAGLEV_BROWSER") == "1"
 
 pytestmark = [
-    pytest.mark.workflow,
     pytest.mark.skipif(
         not REQUIRED and not (CHROMIUM and DRIVER),
         reason="no chromium/chromedriver (set MAGLEV_BROWSER=1, as .ci/run does, to require it)",

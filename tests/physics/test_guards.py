@@ -19,7 +19,7 @@ from maglev_bridge.pipeline import guards, io
 from maglev_bridge.pipeline.cases import case_sections, expand, merge
 from maglev_bridge.structure import modes
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def test_period_error_rule_is_what_newmark_does():

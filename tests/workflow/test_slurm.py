@@ -18,11 +18,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SWEEP = "studies:\n  speed_sweep: {models: [B], speeds_kmh: [90.0, 100.0]}\n"
 TARGET = "results/studies/speed_sweep.csv"
 pytestmark = [
-    pytest.mark.workflow,
     pytest.mark.skipif(
         os.environ.get("MAGLEV_SLURM") != "1", reason="set MAGLEV_SLURM=1 (CI does) to run SLURM"
     ),

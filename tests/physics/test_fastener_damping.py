@@ -6,12 +6,12 @@ import dataclasses
 
 import numpy as np
 import pytest
+from test_load_model import rail_basis, rail_on_springs
 
 from maglev_bridge.interaction.coupling import simulate
 from maglev_bridge.interaction.newmark import Newmark, integrate
 from maglev_bridge.structure.assembly import assemble, free_dofs, reduce, spring_damping
 from maglev_bridge.structure.track import fastener_damping_matrix
-from test_load_model import rail_basis, rail_on_springs
 
 C_PAD = 3.0e4  # N s/m per bed: the order of a rubber rail pad
 DT, N_STEPS = 1.0e-4, 1500

@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 REPORTED = yaml.safe_load((ROOT / "paper/reported.yaml").read_text())
 DIFFERENCES = yaml.safe_load((ROOT / "paper/differences.yaml").read_text())
 IDS = [row["id"] for group in REPORTED.values() for row in group]
