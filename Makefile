@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 CORES  ?= 2
 
-.PHONY: reproduce test bench dry clean
+.PHONY: reproduce test bench dry clean report
 
 $(BIN)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,9 @@ test: $(BIN)/.installed             ## lint, the whole DAG on the default config
 	$(BIN)/ruff format --check src tests workflow/scripts
 	$(BIN)/snakemake --cores $(CORES) --quiet rules
 	$(BIN)/pytest
+
+report: $(BIN)/.installed          ## Snakemake's own report (figures, the paper, provenance)
+	$(BIN)/snakemake --report results/report.html
 
 dry: $(BIN)/.installed
 	$(BIN)/snakemake -n

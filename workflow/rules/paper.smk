@@ -21,3 +21,16 @@ rule paper:
         "results/logs/paper.log",
     script:
         "../scripts/paper.py"
+
+
+# results/README.md: every key and column of the result files with its unit.
+rule outputs:
+    input:
+        schema="workflow/schemas/outputs.yaml",
+        code=code("pipeline/outputs"),
+    output:
+        md="results/README.md",
+    log:
+        "results/logs/outputs.log",
+    script:
+        "../scripts/outputs.py"
