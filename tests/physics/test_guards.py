@@ -158,7 +158,7 @@ def test_history_size_is_the_runs_arrays(config, bases):
     size = guards.run_size(case, sections, n_modes=len(meta["modes"]))
     assert size.samples == len(run["t"]) == meta["n_steps"] // 7 + 1
     assert run["t"][-1] == pytest.approx(7 * (size.samples - 1) * sections["simulation"]["dt"])
-    held = sum(a.size for a in run.values()) * 8
+    held = sum(a.size for a in run.arrays().values()) * 8
     assert held == size.bytes
 
 
@@ -169,7 +169,7 @@ def test_decimated_histories_are_the_full_ones_subsampled(config, bases):
     sections = case_sections(config, variants, cases["B_100"])
     full, _ = run_case(bases["B"], cases["B_100"], sections, "B_100")
     every4, _ = run_case(bases["B"], cases["B_100"] | {"output_stride": 4}, sections, "B_100")
-    for key, value in every4.items():
+    for key, value in every4.arrays().items():
         np.testing.assert_allclose(value, full[key][..., ::4], rtol=1e-12, atol=1e-15)
 
 
@@ -187,7 +187,8 @@ def test_one_km_h_is_refused_with_the_size_it_needs(config, bases):
 
 SLOW_RUN = """
 import resource, sys, yaml
-from maglev_bridge import config as cfg, studies, timestep
+from maglev_bridge.pipeline import cases as studies
+from maglev_bridge.pipeline import config as cfg
 from maglev_bridge.pipeline.simulate import simulate_stage
 c = cfg.load(sys.argv[1])
 variants, _ = studies.expand(c)
@@ -306,4 +307,4 @@ def test_result_files_fail_with_path_and_rule(tmp_path):
     assert io.producer("results/identification/design/3.csv") == "identification_design"
     assert io.producer("results/identification/fit.csv") == "identify"
     assert io.producer("results/studies/convergence.csv") == "convergence"
-    assert io.producer("results/metrics/modes.json") == "modal_summary"
+    assert io.producer("results/metrics/modal.json") == "modal_summary"

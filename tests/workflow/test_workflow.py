@@ -4,6 +4,7 @@ Each run happens in a scratch copy of the workflow (Snakefile, workflow/, paper/
 so results/ of the checkout is never touched.
 """
 
+import re
 import shutil
 import subprocess
 import sys
@@ -114,41 +115,40 @@ def test_bad_identification_input_is_refused_before_any_job(workdir, text, key):
     assert not (workdir / "results").exists()
 
 
-def test_readme_study_walkthrough(workdir):
-    """README 'Adding a study': two variants + cases in a config file and one rule give a table
-    with one row per case; the damping really reaches the runs."""
-    (workdir / "damping.yaml").write_text(
-        "variants:\n"
-        "  A_z3: {base: A, bridge: {damping: {zeta: 0.03}}}\n"
-        "  A_z4: {base: A, bridge: {damping: {zeta: 0.04}}}\n"
-        "cases:\n"
-        "  A_z3_100: {model: A_z3, speed_kmh: 100.0}\n"
-        "  A_z4_100: {model: A_z4, speed_kmh: 100.0}\n"
-    )
-    (workdir / "damping.smk").write_text(
-        "rule damping_study:\n"
-        "    input:\n"
-        '        expand("results/metrics/{case}.json", case=["A_100", "A_z3_100", "A_z4_100"]),\n'
-        "    output:\n"
-        '        "results/studies/damping.csv",\n'
-        "    log:\n"
-        '        "results/logs/studies/damping.log",\n'
-        "    script:\n"
-        '        "workflow/scripts/collect.py"\n'
-    )
-    with open(workdir / "Snakefile", "a") as snakefile:
-        snakefile.write('\ninclude: "damping.smk"\n')
-    run = snakemake(
-        workdir,
-        "results/studies/damping.csv",
-        "--configfile",
-        "workflow/config/smoke.yaml",
-        "damping.yaml",
-    )
+def readme_walkthrough() -> list[tuple[str, str]]:
+    """(language, code) of the fenced blocks of the README's study walk-through."""
+    text = (ROOT / "README.md").read_text()
+    start = text.index("**Walk-through: a Rayleigh-damping study")
+    section = text[start : text.index("The three studies that ship:", start)]
+    return re.findall(r"```(\w+)\n(.*?)```", section, flags=re.S)
+
+
+def test_readme_study_walkthrough(tmp_path):
+    """README 'Adding a study', block by block: the config file, the new rule file under
+    workflow/rules/, its include line in the Snakefile; the table has one row per case, the
+    damping really reaches the runs, and the figure is drawn."""
+    (config_yaml, variants), (_, rules), (_, include) = readme_walkthrough()
+    assert config_yaml == "yaml" and include.strip() == 'include: "workflow/rules/damping.smk"'
+    shutil.copy(ROOT / "Snakefile", tmp_path / "Snakefile")
+    for name in ("paper", "src"):
+        (tmp_path / name).symlink_to(ROOT / name)
+    (tmp_path / "workflow/rules").mkdir(parents=True)  # a real folder: the new file goes there
+    for entry in (ROOT / "workflow").iterdir():
+        if entry.name != "rules":
+            (tmp_path / "workflow" / entry.name).symlink_to(entry)
+    for rule_file in (ROOT / "workflow/rules").glob("*.smk"):
+        (tmp_path / "workflow/rules" / rule_file.name).symlink_to(rule_file)
+    (tmp_path / "damping.yaml").write_text(variants)
+    (tmp_path / "workflow/rules/damping.smk").write_text(rules)
+    with open(tmp_path / "Snakefile", "a") as snakefile:
+        snakefile.write("\n" + include)
+    figure = "results/figures/study_damping.png"
+    run = snakemake(tmp_path, figure, "--configfile", "workflow/config/smoke.yaml", "damping.yaml")
     assert run.returncode == 0, run.stderr[-3000:]
     import pandas as pd
 
-    table = pd.read_csv(workdir / "results/studies/damping.csv").set_index("case")
+    table = pd.read_csv(tmp_path / "results/studies/damping.csv").set_index("case")
     assert list(table.index) == ["A_100", "A_z3_100", "A_z4_100"]
     acc = table["rail_acc80_max"]
     assert acc["A_100"] > acc["A_z3_100"] > acc["A_z4_100"]  # more damping, less resonance
+    assert (tmp_path / figure).stat().st_size > 10_000

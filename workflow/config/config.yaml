@@ -138,7 +138,7 @@ cases:                          # name: model, underscore, speed in km/h (README
   A_100_L4.2: {model: A, speed_kmh: 100.0, local_wavelengths: [4.2]}   # published: Fig. 16, global modes + the 4.2 m local mode
   A_cont_100: {model: A_cont, speed_kmh: 100.0}   # assumed: model A with a continuous F-rail (Fig. 11, rail ends)
 
-identification:                 # the paper's unknowns, fitted to named reported rows (maglev_bridge.identification)
+identification:                 # the paper's unknowns, fitted to named reported rows (maglev_bridge.analysis.identification)
   speed_kmh: 100.0              # km/h; published: the paper's runs
   unknowns:                     # name: dotted config key, plausible range or choices, and the source of that range
     load_model:
@@ -179,12 +179,12 @@ identification:                 # the paper's unknowns, fitted to named reported
     magnet_length: 0.7553       # m; identified: rule identify
     observer_omega: 1137.0      # rad/s; identified: rule identify (181 Hz)
 
-uq:                             # global sensitivity over the identification's unknowns and ranges (maglev_bridge.uq, SALib)
+uq:                             # global sensitivity over the identification's unknowns and ranges (maglev_bridge.analysis.uq, SALib)
   base_samples: 32              # -; assumed: Saltelli N; N (D + 2) = 256 samples, each one coupled run per model (issue 8: >= 256 per model)
   batches: 8                    # -; assumed: UQ jobs (each runs its share of samples in one process)
   seed: 7                       # -; assumed: seed of the scrambled Sobol' sequence and the bootstrap
 
-metrics:                        # post-processing (maglev_bridge.metrics)
+metrics:                        # post-processing (maglev_bridge.analysis.metrics)
   lowpass: [20.0, 80.0]         # Hz; published: seed Figs. 9-10 (4th-order zero-phase Butterworth assumed)
   spectrum_resolution: 0.01     # Hz; assumed: zero-padded line spacing (the record starts and ends at rest)
   side_band_width: 15.0         # Hz; assumed: neighbouring bands that set the floor of a peak's prominence

@@ -210,3 +210,18 @@ def forest(rows: list[dict]) -> Figure:
     ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, fontsize=7, frameon=False)
     fig.tight_layout()
     return fig
+
+
+def case_bars(labels: list[str], columns: dict[str, np.ndarray], ylabels: dict[str, str]) -> Figure:
+    """One bar panel per column: the value of every case (``labels``) side by side."""
+    fig, axes = plt.subplots(
+        len(columns), 1, figsize=(7.0, 1.8 * len(columns) + 0.4), sharex=True, squeeze=False
+    )
+    x = np.arange(len(labels))
+    for ax, (name, values) in zip(axes[:, 0], columns.items(), strict=True):
+        ax.bar(x, values, width=0.6, color="tab:blue")
+        ax.set_ylabel(ylabels.get(name, name))
+        ax.set_title(name, loc="left")
+    axes[-1, 0].set_xticks(x, labels, rotation=30, ha="right")
+    fig.tight_layout()
+    return fig

@@ -83,6 +83,8 @@ FIGURES: dict[str, FigureSpec] = {
         "plotting.design_chart",
         "study",
     ),
+    # any study table as bars per case: a rule sets params figure="case_chart", columns, scales
+    "case_chart": FigureSpec("", "study_figures.case_chart", "plotting.case_bars", "any"),
 }
 
 

@@ -111,3 +111,14 @@ def uq_forest(
             }
         )
     return {"rows": rows}
+
+
+def case_chart(csv: pd.DataFrame, columns: list[str], scales: dict[str, list]) -> dict[str, Any]:
+    """Any study table: one bar panel per column, one bar per case. ``scales``: column ->
+    [factor, label] for display (e.g. ``bridge_defl_max: [1000.0, "max deflection [mm]"]``);
+    columns without one are shown in SI under their own name."""
+    return {
+        "labels": list(csv["case"]),
+        "columns": {c: scales.get(c, [1.0])[0] * csv[c].to_numpy() for c in columns},
+        "ylabels": {c: s[1] for c, s in scales.items() if len(s) > 1},
+    }
