@@ -12,6 +12,7 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/targets.smk"
 include: "workflow/rules/modal.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/metrics.smk"

@@ -40,6 +40,7 @@ def code(*parts):
 
 RUN_CODE = code("structure", "vehicle", "interaction")  # everything a coupled run executes
 FIGURE_CODE = code("report", "analysis/signals")
+ENV = "../envs/maglev.yaml"  # the software of every rule, for --use-conda (the venv otherwise)
 KERNEL = "results/logs/kernel/compiled.txt"  # written once the coupled loop is compiled
 
 
@@ -203,22 +204,3 @@ def refuse_target(kind, known, key):
         )
 
     return refuse
-
-
-rule unknown_case:
-    output:
-        "results/sim/{name}.npz",
-        "results/metrics/{name}.json",
-    wildcard_constraints:
-        name=_not_one_of([*CASES, "modal", "local_modes"]),
-    input:
-        refuse_target("case", CASES, "cases"),
-
-
-rule unknown_model:
-    output:
-        "results/modal/{name}.npz",
-    wildcard_constraints:
-        name=_not_one_of(MODELS),
-    input:
-        refuse_target("model variant", MODELS, "variants"),

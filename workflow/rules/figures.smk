@@ -17,6 +17,8 @@ rule fig05:
         **figure("fig05"),
     log:
         "results/logs/figures/fig05.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -35,6 +37,8 @@ rule fig06:
         wavelengths=config["modal"]["fig13_wavelengths"],
     log:
         "results/logs/figures/fig06.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -50,6 +54,8 @@ rule fig07:
         **figure("fig07"),
     log:
         "results/logs/figures/fig07.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -64,6 +70,8 @@ rule fig08:
         **figure("fig08"),
     log:
         "results/logs/figures/fig08.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -83,6 +91,8 @@ rule fig09:
         **SPECTRA,
     log:
         "results/logs/figures/fig09.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -102,6 +112,8 @@ rule fig10:
         **SPECTRA,
     log:
         "results/logs/figures/fig10.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -117,6 +129,8 @@ rule fig11:
         **figure("fig11"),
     log:
         "results/logs/figures/fig11.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -137,6 +151,8 @@ rule fig12:
         **SPECTRA,
     log:
         "results/logs/figures/fig12.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -153,6 +169,8 @@ rule fig13:
         wavelengths=config["modal"]["fig13_wavelengths"],
     log:
         "results/logs/figures/fig13.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -171,6 +189,8 @@ rule fig14:
         wavelengths=config["paper"]["fig14_wavelengths"],
     log:
         "results/logs/figures/fig14.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -187,6 +207,8 @@ rule fig15:
         **figure("fig15"),
     log:
         "results/logs/figures/fig15.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -206,6 +228,8 @@ rule fig16:
         labels=list(config["paper"]["single_mode_cases"]),
     log:
         "results/logs/figures/fig16.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -225,6 +249,8 @@ rule fig10_identified:
         **SPECTRA,
     log:
         "results/logs/figures/fig10_identified.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -244,6 +270,8 @@ rule fig12_identified:
         **SPECTRA,
     log:
         "results/logs/figures/fig12_identified.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -260,6 +288,8 @@ rule uq_forest:
         **figure("uq_forest"),
     log:
         "results/logs/figures/uq_forest.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"
 
@@ -275,5 +305,7 @@ rule fig11_rail_ends:
         **figure("fig11_rail_ends"),
     log:
         "results/logs/figures/fig11_rail_ends.log",
+    conda:
+        ENV
     script:
         "../scripts/figure.py"

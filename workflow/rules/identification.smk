@@ -34,6 +34,8 @@ rule identification_design:
         "results/logs/identification/design_{batch}.log",
     benchmark:
         "results/benchmarks/identification/design_{batch}.tsv"
+    conda:
+        ENV
     script:
         "../scripts/identification.py"
 
@@ -63,6 +65,8 @@ rule identify:
         "results/logs/identification/identify.log",
     benchmark:
         "results/benchmarks/identification/identify.tsv"
+    conda:
+        ENV
     script:
         "../scripts/identification.py"
 
@@ -85,5 +89,7 @@ rule convergence:
         "results/logs/convergence.log",
     benchmark:
         "results/benchmarks/convergence.tsv"
+    conda:
+        ENV
     script:
         "../scripts/convergence.py"

@@ -10,6 +10,8 @@ rule metrics:
         metrics=config["metrics"],
     log:
         "results/logs/metrics/{case}.log",
+    conda:
+        ENV
     script:
         "../scripts/metrics.py"
 
@@ -24,6 +26,8 @@ rule modal_summary:
         wavelengths=config["modal"]["fig13_wavelengths"],
     log:
         "results/logs/modal_summary.log",
+    conda:
+        ENV
     script:
         "../scripts/modal_summary.py"
 
@@ -42,6 +46,8 @@ rule local_study:
         metrics=config["metrics"],
     log:
         "results/logs/local_study.log",
+    conda:
+        ENV
     script:
         "../scripts/local_study.py"
 
@@ -60,6 +66,8 @@ rule local_study_identified:
         metrics=config["metrics"],
     log:
         "results/logs/local_study_identified.log",
+    conda:
+        ENV
     script:
         "../scripts/local_study.py"
 
@@ -74,6 +82,8 @@ rule compare:
         cases=comparison_cases(),
     log:
         "results/logs/compare.log",
+    conda:
+        ENV
     script:
         "../scripts/compare.py"
 
@@ -85,5 +95,7 @@ rule table1:
         csv="results/tables/table1.csv",
     log:
         "results/logs/table1.log",
+    conda:
+        ENV
     script:
         "../scripts/table1.py"

@@ -19,6 +19,8 @@ rule modal:
         "results/logs/modal/{model}.log",
     benchmark:
         "results/benchmarks/modal/{model}.tsv"
+    conda:
+        ENV
     script:
         "../scripts/modal.py"
 
@@ -34,5 +36,7 @@ rule table2:
         wavelengths=config["modal"]["table2_wavelengths"],
     log:
         "results/logs/table2.log",
+    conda:
+        ENV
     script:
         "../scripts/table2.py"

@@ -19,6 +19,8 @@ rule paper:
         ipynb="results/paper/paper.ipynb",
     log:
         "results/logs/paper.log",
+    conda:
+        ENV
     script:
         "../scripts/paper.py"
 
@@ -32,5 +34,7 @@ rule outputs:
         md="results/README.md",
     log:
         "results/logs/outputs.log",
+    conda:
+        ENV
     script:
         "../scripts/outputs.py"

@@ -16,6 +16,8 @@ rule kernel:
         "results/logs/kernel.log",
     benchmark:
         "results/benchmarks/kernel.tsv"
+    conda:
+        ENV
     script:
         "../scripts/kernel.py"
 
@@ -41,5 +43,7 @@ rule simulate:
         "results/logs/simulate/{case}.log",
     benchmark:
         "results/benchmarks/simulate/{case}.tsv"
+    conda:
+        ENV
     script:
         "../scripts/simulate.py"

@@ -17,6 +17,8 @@ rule speed_sweep:
         train=config["train"],
     log:
         "results/logs/studies/speed_sweep.log",
+    conda:
+        ENV
     script:
         "../scripts/studies.py"
 
@@ -32,6 +34,8 @@ rule irregularity_study:
         **figure("irregularity_study"),
     log:
         "results/logs/studies/irregularity.log",
+    conda:
+        ENV
     script:
         "../scripts/studies.py"
 
@@ -50,5 +54,7 @@ rule track_parameters:
         variants=TRACK_ROWS,
     log:
         "results/logs/studies/track_parameters.log",
+    conda:
+        ENV
     script:
         "../scripts/studies.py"

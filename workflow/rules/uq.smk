@@ -26,6 +26,8 @@ rule uq_batch:
         "results/logs/uq/batch_{batch}.log",
     benchmark:
         "results/benchmarks/uq/batch_{batch}.tsv"
+    conda:
+        ENV
     script:
         "../scripts/uq.py"
 
@@ -45,5 +47,7 @@ rule uq:
         config=IDENT_CONFIG | {"uq": UQ},
     log:
         "results/logs/uq/collect.log",
+    conda:
+        ENV
     script:
         "../scripts/uq.py"
