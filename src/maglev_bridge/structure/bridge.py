@@ -66,46 +66,41 @@ def rectangle_torsion_constant(a: float, b: float) -> float:
     return a * b**3 * (1 / 3 - 0.21 * (b / a) * (1 - (b / a) ** 4 / 12))
 
 
-def diaphragm_section(bridge: dict[str, Any]) -> Section:
-    """Rectangular diaphragm plate: ``thickness`` along x, ``depth`` vertical."""
-    d, E = bridge["diaphragm"], bridge["E"]
-    t, h, rho = d["thickness"], d["depth"], d["density"]
-    A, Iy, Iz = t * h, t * h**3 / 12, h * t**3 / 12
+def solid_section(
+    E: float, nu: float, A: float, Iy: float, Iz: float, J: float, mass: float, rho: float
+) -> Section:
+    """A solid section of density ``rho`` [kg/m^3] carrying ``mass`` [kg/m]: shear areas 5/6 A,
+    rotary inertias rho I, polar rho (Iy + Iz)."""
     return Section(
         E=E,
-        G=E / (2 * (1 + bridge["nu"])),
+        G=E / (2 * (1 + nu)),
         A=A,
         Iy=Iy,
         Iz=Iz,
-        J=rectangle_torsion_constant(t, h),
+        J=J,
         As_y=5 / 6 * A,
         As_z=5 / 6 * A,
-        mass=rho * A,
+        mass=mass,
         rotary_y=rho * Iy,
         rotary_z=rho * Iz,
         polar=rho * (Iy + Iz),
     )
 
 
+def diaphragm_section(bridge: dict[str, Any]) -> Section:
+    """Rectangular diaphragm plate: ``thickness`` along x, ``depth`` vertical."""
+    d = bridge["diaphragm"]
+    t, h, rho = d["thickness"], d["depth"], d["density"]
+    A, Iy, Iz = t * h, t * h**3 / 12, h * t**3 / 12
+    J = rectangle_torsion_constant(t, h)
+    return solid_section(bridge["E"], bridge["nu"], A, Iy, Iz, J, rho * A, rho)
+
+
 def rail_section(track: dict[str, Any]) -> Section:
     """One merged F-rail line per track: two rails' section, the whole track-panel mass."""
-    E, rho = track["E_steel"], track["density_steel"]
-    A = 2 * track["A_rail_each"]
-    Iy = 2 * track["I_rail_each"]
-    return Section(
-        E=E,
-        G=E / (2 * (1 + track["nu_steel"])),
-        A=A,
-        Iy=Iy,
-        Iz=Iy,
-        J=Iy,
-        As_y=5 / 6 * A,
-        As_z=5 / 6 * A,
-        mass=track["m_track"],
-        rotary_y=rho * Iy,
-        rotary_z=rho * Iy,
-        polar=2 * rho * Iy,
-    )
+    A, Iy = 2 * track["A_rail_each"], 2 * track["I_rail_each"]
+    E, nu, rho = track["E_steel"], track["nu_steel"], track["density_steel"]
+    return solid_section(E, nu, A, Iy, Iy, Iy, track["m_track"], rho)
 
 
 def _on_grid(x: float, dx: float) -> bool:
