@@ -21,8 +21,6 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.stats import qmc
 
-from ..interaction import timestep
-from ..pipeline.config import SCHEMA, schema_messages
 from . import compare
 
 log = logging.getLogger("maglev_bridge")
@@ -83,52 +81,6 @@ def apply(config: dict[str, Any], sample: dict[str, Any], spec: list[Unknown]) -
         if u.name in sample:
             config = set_key(config, u.key, sample[u.name])
     return config
-
-
-def check(config: dict[str, Any], schema_path: Any = None) -> list[str]:
-    """Problems of the ``identification`` section, each naming its key: an unknown whose key is
-    not a config value, a range with min >= max, a range end or choice that the config schema
-    or the time-step guard refuses at that key (a negative damping, a load model that does not
-    exist, an observer too fast for dt), a fit row that is not a reported id."""
-    ident = config.get("identification")
-    if not ident:
-        return []
-    problems = []
-    base = {k: config[k] for k in config if k != "identification"}
-    for name, u in ident["unknowns"].items():
-        where = f"identification.unknowns.{name}"
-        values = list(u.get("choices", []))
-        if "range" in u:
-            lo, hi = u["range"]
-            if not lo < hi:
-                problems.append(f"config key '{where}.range': min {lo} is not below max {hi}")
-                continue
-            values = [lo, hi]
-        for v in values:
-            try:
-                trial = set_key(base, u["key"], v)
-            except (KeyError, IndexError, ValueError, TypeError):
-                problems.append(f"config key '{where}.key': {u['key']!r} is not a config value")
-                break
-            detail = "; ".join(schema_messages(trial, schema_path or SCHEMA))
-            if not detail:  # a sample there must pass the time-step guard too
-                probe = {"probe": {"model": "A", "speed_kmh": ident["speed_kmh"]}}
-                detail = "; ".join(timestep.case_messages(trial, probe))
-            if detail:
-                problems.append(f"config key '{where}': value {v!r} at {u['key']}: {detail}")
-    known = {row for row in compare.MEASURES}
-    problems += [
-        f"config key 'identification.fit': {row!r} is not a reported id"
-        for row in ident["fit"]
-        if row not in known
-    ]
-    for name in ident.get("identified", {}):
-        if name not in ident["unknowns"]:
-            problems.append(
-                f"config key 'identification.identified.{name}': not an unknown "
-                f"(known: {sorted(ident['unknowns'])})"
-            )
-    return problems
 
 
 def design(spec: list[Unknown], per_choice: int, seed: int) -> list[dict[str, Any]]:

@@ -71,95 +71,35 @@ def _guard(name, case, sim, freq, sections, train) -> timestep.RunSize:
     return size
 
 
-def run_case(
-    basis: dict[str, np.ndarray],
-    case: dict[str, Any],
-    sections: dict[str, dict[str, Any]],
-    name: str = "case",
-) -> tuple[History, dict[str, Any]]:
-    """(histories, meta) of one coupled run; see the module docstring."""
-    bridge, track_cfg, em = sections["bridge"], sections["track"], sections["electromagnet"]
-    sim = sections["simulation"] | {k: case[k] for k in ("dt", "output_stride") if k in case}
-    seed = case.get("irregularity_seed")
-    if seed is not None:
-        sim = sim | {"approach": sections["irregularity"]["approach"]}
-    train = build_train(sections["train"])
-    ctrl = build_controller(em, sections["controller"], train.static_force)
-    modes = case_modes(basis, case)
-    track = modal_track(
-        basis,
-        modes,
-        bridge["damping"],
-        train.magnet_length,
-        sim["shape_step"],
-        bridge["span"],
-        load_model=em["load_model"],
-        fastener_damping=track_cfg["fastener_damping"] if basis["springs"].size else 0.0,
-    )
-    line_start = float(basis[f"x_{loaded_line(basis)}"][0])
-    if line_start < 0:  # a rail running on over the approach: start as far before its end
-        sim = sim | {"approach": sim["approach"] - line_start}
-    size = _guard(name, case, sim, basis["freq"][modes], sections, train)
-    speed = case["speed_kmh"] / 3.6
-    frozen_nose = bridge["span"] / 2 + train.length / 2  # train centred on the span
-    p = poles(
-        state_matrix(
-            train, ctrl, track.shapes_at(train.point_x(frozen_nose)), track.omega, track.damping
-        )
-    )
-    stability = {
+def _stability(train, ctrl, track, span: float) -> dict[str, Any]:
+    """Linear stability of the coupled system with the train frozen, centred on the span."""
+    frozen_nose = span / 2 + train.length / 2
+    P = track.shapes_at(train.point_x(frozen_nose))
+    p = poles(state_matrix(train, ctrl, P, track.omega, track.damping))
+    return {
         "stable": p.stable,
         "least_damped_freq_hz": p.freq,
         "least_damped_zeta": p.zeta,
         "max_real_part": p.max_real,
     }
-    log.info(
-        "%s: model %s, %.1f km/h, %d modes (%d local), %s load; coupled system %s, "
-        "least-damped mode %.2f Hz with damping ratio %.2f %%",
-        name,
-        case["model"],
-        case["speed_kmh"],
-        len(modes),
-        int(np.sum(basis["kind"][modes] == "local")),
-        em["load_model"],
-        "stable" if p.stable else "UNSTABLE",
-        p.freq,
-        100 * p.zeta,
-    )
-    if not p.stable:
-        raise SimulationError(
-            f"case {name}: the linearised coupled system is unstable (pole "
-            f"at {p.freq:.2f} Hz, damping ratio {100 * p.zeta:.2f} %)"
-        )
-    profile = None if seed is None else _profile(sections, seed, train, sim, speed)
-    t0 = time.perf_counter()
-    result = simulate(track, train, ctrl, speed, sim, name, irregularity=profile)
-    seconds = time.perf_counter() - t0
-    n_steps = size.steps
-    iters = result["iterations"][1:]  # at the stored steps
-    log.info(
-        "%s: %d steps in %.2f s (%.0f steps/s), %.2f force iterations per step (max %d)",
-        name,
-        n_steps,
-        seconds,
-        n_steps / seconds,
-        iters.mean(),
-        iters.max(),
-    )
-    meta = {
+
+
+def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -> dict[str, Any]:
+    """What a run records next to its histories (the npz ``meta``)."""
+    bridge, em, iters = sections["bridge"], sections["electromagnet"], history.iterations[1:]
+    return {
         "case": name,
         **case,
-        "speed": speed,
+        "speed": case["speed_kmh"] / 3.6,
         "dt": sim["dt"],
-        "n_steps": n_steps,
+        "n_steps": size.steps,
         "iterations_mean": float(iters.mean()),
         "iterations_max": int(iters.max()),
         "tolerance": sim["tolerance"],
-        "n_modes": len(modes),
-        "modes": modes,
-        "freq_modes": basis["freq"][modes],
+        "n_modes": len(track.modes),
+        "modes": track.modes,
+        "freq_modes": basis["freq"][track.modes],
         "span": bridge["span"],
-        "stability": stability,
         "static_force": train.static_force,
         "c0": ctrl.c0,
         "i0": ctrl.i0,
@@ -167,7 +107,7 @@ def run_case(
         "magnet_length": train.magnet_length,
         "point_offsets": train.point_offsets,
         "module_offsets": train.module_offsets,
-        "irregularity_seed": seed,
+        "irregularity_seed": case.get("irregularity_seed"),
         "load_model": em["load_model"],
         "config": {
             "train": sections["train"],
@@ -175,8 +115,66 @@ def run_case(
             "controller": sections["controller"],
             "simulation": sim,
             "damping": bridge["damping"],
-            "fastener_damping": track_cfg["fastener_damping"],
-            "rail_ends": track_cfg["rail_ends"],
+            "fastener_damping": sections["track"]["fastener_damping"],
+            "rail_ends": sections["track"]["rail_ends"],
         },
     }
-    return result, meta
+
+
+def _simulation(case: dict[str, Any], sections: dict[str, dict[str, Any]], basis) -> dict:
+    """The simulation section of a run: the case's own dt and stride, the irregularity's
+    approach, and a start as far before a rail that runs on over the approach."""
+    sim = sections["simulation"] | {k: case[k] for k in ("dt", "output_stride") if k in case}
+    if case.get("irregularity_seed") is not None:
+        sim = sim | {"approach": sections["irregularity"]["approach"]}
+    line_start = float(basis[f"x_{loaded_line(basis)}"][0])
+    if line_start < 0:
+        sim = sim | {"approach": sim["approach"] - line_start}
+    return sim
+
+
+def run_case(
+    basis: dict[str, np.ndarray],
+    case: dict[str, Any],
+    sections: dict[str, dict[str, Any]],
+    name: str = "case",
+) -> tuple[History, dict[str, Any]]:
+    """(histories, meta) of one coupled run; see the module docstring."""
+    bridge, em = sections["bridge"], sections["electromagnet"]
+    train = build_train(sections["train"])
+    ctrl = build_controller(em, sections["controller"], train.static_force)
+    sim = _simulation(case, sections, basis)
+    fastener = sections["track"]["fastener_damping"] if basis["springs"].size else 0.0
+    modes = case_modes(basis, case)
+    track = modal_track(
+        basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"], bridge["span"],
+        load_model=em["load_model"], fastener_damping=fastener,
+    )  # fmt: skip
+    size = _guard(name, case, sim, basis["freq"][modes], sections, train)
+    stability = _stability(train, ctrl, track, bridge["span"])
+    log.info(
+        "%s: model %s, %.1f km/h, %d modes (%d local), %s load; coupled system %s, "
+        "least-damped mode %.2f Hz with damping ratio %.2f %%",
+        name, case["model"], case["speed_kmh"], len(modes),
+        int(np.sum(basis["kind"][modes] == "local")), em["load_model"],
+        "stable" if stability["stable"] else "UNSTABLE",
+        stability["least_damped_freq_hz"], 100 * stability["least_damped_zeta"],
+    )  # fmt: skip
+    if not stability["stable"]:
+        raise SimulationError(
+            f"case {name}: the linearised coupled system is unstable (pole at "
+            f"{stability['least_damped_freq_hz']:.2f} Hz, damping ratio "
+            f"{100 * stability['least_damped_zeta']:.2f} %)"
+        )
+    seed, speed = case.get("irregularity_seed"), case["speed_kmh"] / 3.6
+    profile = None if seed is None else _profile(sections, seed, train, sim, speed)
+    t0 = time.perf_counter()
+    history = simulate(track, train, ctrl, speed, sim, name, irregularity=profile)
+    seconds = time.perf_counter() - t0
+    iters = history.iterations[1:]
+    log.info(
+        "%s: %d steps in %.2f s (%.0f steps/s), %.2f force iterations per step (max %d)",
+        name, size.steps, seconds, size.steps / seconds, iters.mean(), iters.max(),
+    )  # fmt: skip
+    meta = _meta(name, case, sections, sim, train, ctrl, track, basis, history, size)
+    return history, meta | {"stability": stability}

@@ -87,10 +87,10 @@ def validate(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> dict[s
     """Raise ``ConfigError`` listing every schema violation (base sections, then the sections
     of every model variant), then every bad identification entry, then every problem of the
     expanded cases and variants (``_case_messages``); return the config unchanged."""
-    from ..analysis.identification import check
+    from .guards import identification_messages
 
     messages = schema_messages(config, schema_path) or variant_messages(config, schema_path)
-    messages = messages or check(config, schema_path) or _case_messages(config)
+    messages = messages or identification_messages(config, schema_path) or _case_messages(config)
     if messages:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(messages))
     return config

@@ -84,26 +84,16 @@ def identify_stage(
     spec_cfg = config["identification"]
     spec = ident.unknowns(spec_cfg["unknowns"])
     facts, bases = io.reported_rows(reported), _bases(modal_npzs)
-    design = pd.concat([io.load_table(p) for p in design_csvs]).sort_values("sample")
-    design = design.reset_index(drop=True)
     names = [u.name for u in spec]
     default = ident.evaluate(bases, config, {}, spec)
-    design["objective"] = [
-        objective_value(row, default, {n: _plain(row[n]) for n in names}, spec, config, facts)
-        if row["stable"]
-        else np.inf
-        for row in design.to_dict("records")
-    ]
+    design = scored_design(design_csvs, default, spec, config, facts)
     io.save_table(out / "design.csv", design)
     best = design.loc[design["objective"].idxmin()]
     start = {n: _plain(best[n]) for n in names}
     log.info(
         "best design sample %d: objective %.3g (fit misfit %.3g) at %s",
-        best["sample"],
-        best["objective"],
-        best["misfit"],
-        start,
-    )
+        best["sample"], best["objective"], best["misfit"], start,
+    )  # fmt: skip
     cache: dict[str, dict[str, Any]] = {}
 
     def objective(sample: dict[str, Any]) -> float:
@@ -134,23 +124,48 @@ def identify_stage(
     (out / "identified.yaml").write_text(
         yaml.safe_dump(result, sort_keys=False, allow_unicode=True)
     )
-    fit_rows = [
-        {
-            "id": row,
-            "paper": facts[row]["value"],
-            "default": default.get(row, np.nan),
-            "identified": values.get(row, np.nan),
-            "rel_error_default": default.get(row, np.nan) / facts[row]["value"] - 1,
-            "rel_error_identified": values.get(row, np.nan) / facts[row]["value"] - 1,
-            "tolerance_rel": facts[row]["tolerance"]["rel"],
-        }
-        for row in spec_cfg["fit"]
-    ]
-    io.save_table(out / "fit.csv", pd.DataFrame(fit_rows))
+    io.save_table(out / "fit.csv", fit_table(spec_cfg["fit"], facts, default, values))
     log.info(
         "identified %s (misfit %.3g, default %.3g)", identified, misfit, result["misfit_default"]
     )
     return result
+
+
+def scored_design(
+    design_csvs: list[str | Path], default: dict[str, Any], spec, config, facts
+) -> pd.DataFrame:
+    """The design batches in sample order, each stable sample with its objective."""
+    design = pd.concat([io.load_table(p) for p in design_csvs]).sort_values("sample")
+    design = design.reset_index(drop=True)
+    names = [u.name for u in spec]
+    design["objective"] = [
+        objective_value(row, default, {n: _plain(row[n]) for n in names}, spec, config, facts)
+        if row["stable"]
+        else np.inf
+        for row in design.to_dict("records")
+    ]
+    return design
+
+
+def fit_table(
+    rows: list[str], facts: dict[str, Any], default: dict[str, Any], identified: dict[str, Any]
+) -> pd.DataFrame:
+    """results/identification/fit.csv: each fitted row, paper against the default and the
+    identified set."""
+    return pd.DataFrame(
+        [
+            {
+                "id": row,
+                "paper": facts[row]["value"],
+                "default": default.get(row, np.nan),
+                "identified": identified.get(row, np.nan),
+                "rel_error_default": default.get(row, np.nan) / facts[row]["value"] - 1,
+                "rel_error_identified": identified.get(row, np.nan) / facts[row]["value"] - 1,
+                "tolerance_rel": facts[row]["tolerance"]["rel"],
+            }
+            for row in rows
+        ]
+    )
 
 
 def _plain(value: Any) -> Any:

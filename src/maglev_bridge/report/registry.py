@@ -63,9 +63,9 @@ FIGURES: dict[str, FigureSpec] = {
     "fig13": FigureSpec(
         "fig13_local_modes", "model_figures.local_modes", "drawings.local_mode_shapes"
     ),
-    "fig14": FigureSpec("fig14_local_mode_accelerations", "run_figures.local_mode_accelerations"),
-    "fig15": FigureSpec("fig15_generalised_loads", "run_figures.generalised_loads"),
-    "fig16": FigureSpec("fig16_single_mode_force", "run_figures.single_mode_force"),
+    "fig14": FigureSpec("fig14_local_mode_accelerations", "local_figures.local_mode_accelerations"),
+    "fig15": FigureSpec("fig15_generalised_loads", "local_figures.generalised_loads"),
+    "fig16": FigureSpec("fig16_single_mode_force", "local_figures.single_mode_force"),
     "fig10_identified": FigureSpec(
         "fig10_accelerations_80hz_identified", "run_figures.accelerations", group="identified"
     ),

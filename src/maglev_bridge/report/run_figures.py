@@ -1,4 +1,4 @@
-"""Data of the figures drawn from coupled runs (Figs. 7-12 and 14-16): loaded results in, the
+"""Data of the figures drawn from coupled runs (Figs. 7-12): loaded results in, the
 keyword arguments of ``plotting.panels`` out.
 
 A run is ``(arrays, meta)`` as ``io.load_npz`` returns it (float arrays). Signals are filtered
@@ -27,7 +27,8 @@ def phases(run: Run) -> dict[str, tuple[float, float]]:
     return phase_times(a["t"], a["x_nose"], meta["span"], meta["train_length"])
 
 
-def _dt(run: Run) -> float:
+def time_step(run: Run) -> float:
+    """The stored histories' time step [s]."""
     return float(run[0]["t"][1] - run[0]["t"][0])
 
 
@@ -70,7 +71,7 @@ def accelerations(
     """Figs. 9 and 10: accelerations after a ``cutoff`` [Hz] low-pass and their spectra up to
     the cut-off (model A's on a log scale with ``log_spectrum``)."""
     (a, _), (b, _) = sim_a, sim_b
-    dt, ph, log_rail = _dt(sim_a), phases(sim_a), log_spectrum
+    dt, ph, log_rail = time_step(sim_a), phases(sim_a), log_spectrum
 
     def spectrum(x):
         return amplitude_spectrum(x, dt, resolution, baseline=0.0)
@@ -144,7 +145,7 @@ def force_spectra(
     """Fig. 12: spectra of the suspension force (deviation from the rated force) up to each
     low-pass cut-off, with the reported low peak and the local ``band`` [Hz] marked."""
     (a, meta), (b, _) = sim_a, sim_b
-    dt, f0 = _dt(sim_a), meta["static_force"]
+    dt, f0 = time_step(sim_a), meta["static_force"]
     lines = [
         (*amplitude_spectrum(a["force"][0], dt, resolution, baseline=f0), "model A"),
         (*amplitude_spectrum(b["force"][0], dt, resolution, baseline=f0), "model B"),
@@ -170,100 +171,3 @@ def force_spectra(
         },
     ]
     return {"rows": rows, "xlabel": "frequency [Hz]", "height": 2.3, "sharex": False}
-
-
-def local_mode_accelerations(
-    study_npz: Run, study_json: dict[str, Any], sim_a: Run, wavelengths: list[float]
-) -> dict[str, Any]:
-    """Fig. 14: F-rail acceleration carried by single local modes (low-passed in the study)."""
-    arr, _ = study_npz
-    info = list(study_json["wavelengths"].values())
-    keys = [k for k, w in enumerate(study_json["wavelengths"]) if float(w) in wavelengths]
-    cutoff = study_json["cutoff"]
-    label = "λ = {wavelength:.2f} m"
-    rows = [
-        {
-            "lines": [
-                (
-                    arr["t"],
-                    arr[f"rail_acc_{k}"],
-                    f"{label.format(**info[k])} ({info[k]['freq'][0]:.1f} Hz)",
-                )
-                for k in keys
-            ],
-            "ylabel": ACC,
-            "phases": phases(sim_a),
-            "xlabel": "time [s]",
-            "title": "(a) mid-span F-rail acceleration of the local mode pair, "
-            f"{cutoff:g} Hz low-pass",
-        },
-        {
-            "lines": [
-                (arr[f"spectrum_freq_{k}"], arr[f"spectrum_amp_{k}"], label.format(**info[k]))
-                for k in keys
-            ],
-            "ylabel": ACC_AMP,
-            "xlim": (0, cutoff),
-            "xlabel": "frequency [Hz]",
-            "title": "(b) frequency domain; dashed: v / λ (eq. 10)",
-            "vlines": [
-                (info[k]["excitation_freq"], f"{info[k]['excitation_freq']:.2f}") for k in keys
-            ],
-        },
-    ]
-    return {"rows": rows, "xlabel": "", "height": 2.4, "sharex": False}
-
-
-def generalised_loads(study_npz: Run, study_json: dict[str, Any], sim_a: Run) -> dict[str, Any]:
-    """Fig. 15: generalised loads of the local modes (low-passed in the study)."""
-    arr, _ = study_npz
-    rows = [
-        {
-            "lines": [(arr["t"], arr[f"load_{k}"], f"λ = {s['wavelength']:.2f} m")],
-            "scale": 1e-3,
-            "ylabel": "Q [kN kg$^{-1/2}$]",
-            "phases": phases(sim_a),
-            "legend": True,
-        }
-        for k, s in enumerate(study_json["wavelengths"].values())
-    ]
-    rows[0]["title"] = (
-        f"generalised load -Σ φ̄(x_j) f_j of one mode of each pair, {study_json['cutoff']:g} Hz "
-        "low-pass"
-    )
-    return {"rows": rows, "xlabel": "time [s]", "height": 1.7, "phase_legend": True}
-
-
-def single_mode_force(
-    sims: list[Run], labels: list[str], study_json: dict[str, Any], cutoff: float, resolution: float
-) -> dict[str, Any]:
-    """Fig. 16: suspension force of runs that keep one local mode each (``labels``: their
-    wavelengths [m]), spectra up to ``cutoff`` [Hz] with the kept local mode marked."""
-    runs = dict(zip(labels, sims, strict=True))
-    first = sims[0]
-    f0, dt = first[1]["static_force"], _dt(first)
-    local = {w: study_json["wavelengths"][f"{float(w):g}"]["freq"] for w in runs}
-    rows = [
-        {
-            "lines": [(r["t"], r["force"][0], f"λ = {w} m") for w, (r, _) in runs.items()],
-            "scale": 1e-3,
-            "ylabel": "force [kN]",
-            "phases": phases(first),
-            "title": "(a) leading suspension force, global modes + one local mode pair",
-            "xlabel": "time [s]",
-        },
-        {
-            "lines": [
-                (*amplitude_spectrum(r["force"][0], dt, resolution, baseline=f0), f"λ = {w} m")
-                for w, (r, _) in runs.items()
-            ],
-            "ylabel": "amplitude [N]",
-            "xlim": (0, cutoff),
-            "logy": True,
-            "ylim": (1e-2, None),
-            "xlabel": "frequency [Hz]",
-            "title": "(b) frequency domain; dashed: the kept local mode",
-            "vlines": [(float(f[0]), f"{w} m") for w, f in local.items() if len(f)],
-        },
-    ]
-    return {"rows": rows, "xlabel": "", "height": 2.5, "sharex": False}

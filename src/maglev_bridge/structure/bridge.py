@@ -141,13 +141,17 @@ def geometry_problems(
                 f"{xs} m: bearings must be ascending girder nodes on the {span} m span",
             )
         )
-    if model != "A":
-        return out
+    return out + (rail_problems(track, span, dx) if model == "A" else [])
+
+
+def rail_problems(track: dict[str, Any], span: float, dx: float) -> list[tuple[str, str, str]]:
+    """The F-rail (free ends) on the span, less than two rail-bed spacings bare at either end,
+    every rail bed on a girder node (mesh ``dx``) and an F-rail node."""
+    out = []
     (x0, x1), s, rdx = track["rail_x"], track["support_spacing"], track["rail_dx"]
     if not 0 <= x0 < x1 <= span:
         return [
-            *out,
-            ("track", "rail_x", f"[{x0}, {x1}] m does not lie on the {span} m span (bridge.span)"),
+            ("track", "rail_x", f"[{x0}, {x1}] m does not lie on the {span} m span (bridge.span)")
         ]
     bare = max(x0, span - x1)
     if bare >= 2 * s:
