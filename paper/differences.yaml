@@ -1,7 +1,7 @@
 # Why a reported value is not reproduced, by id of reported.yaml, for each parameter set it
 # differs on: `default` (the config's inferred values) and `identified` (the set fitted by rule
 # identify, run as variants A_id / B_id). Each reason names the results file and the number that
-# shows the mechanism. The report prints the reason beside the row; tests/test_comparison.py marks
+# shows the mechanism. The report prints the reason beside the row; tests/reproduction/test_comparison.py marks
 # exactly these rows xfail(strict=True) for the listed sets: if a row starts to match, the test
 # fails until its entry here is corrected.
 f1_A_ge_B:

@@ -465,7 +465,7 @@ def colour(row):
 
 
 display(HTML(shown.style.apply(colour, axis=1).set_table_styles(styles).hide(axis="index")
-             .set_uuid("comparison").to_html()))  # table id T_comparison (tests/test_paper_browser.py)
+             .set_uuid("comparison").to_html()))  # table id T_comparison (tests/workflow/test_paper_browser.py)
 
 
 # %% [markdown]

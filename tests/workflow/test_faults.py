@@ -2,7 +2,7 @@
 uninterrupted one, a corrupt intermediate is named with the rule that makes it, and physically
 bad inputs are refused with the key named and no output left behind.
 
-Each run happens in a scratch copy of the workflow (as in tests/test_workflow.py).
+Each run happens in a scratch copy of the workflow (as in tests/workflow/test_workflow.py).
 """
 
 import os

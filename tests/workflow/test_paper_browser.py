@@ -28,7 +28,7 @@ pytestmark = [
 
 
 @pytest.fixture(scope="module")
-def page(comparison):  # the DAG is up to date (tests/test_comparison.py's fixture)
+def page(comparison):  # the DAG is up to date (tests/reproduction/test_comparison.py's fixture)
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
 
