@@ -190,3 +190,26 @@ def test_identified_set_mode_cutoff_is_converged(config, identified_reference, m
     wider = peak_80hz(run_case(wide, case, sections, "250 Hz")[0])
     for key, value in identified_reference[model].items():
         assert value == pytest.approx(wider[key], rel=0.02), key
+
+
+@pytest.mark.parametrize("model", ["A", "B"])
+def test_stability_of_the_modules_on_the_structure_is_that_of_the_whole_train(
+    tracks, vehicle, model
+):
+    """Modules off the structure are decoupled (their shape rows are zero): solving the modules
+    on it with the modes, and one module on a rigid guideway for the rest, gives the same
+    least-damped pole and largest real part as the full state matrix, and every eigenvalue of
+    the full matrix is one of the two sets'."""
+    from maglev_bridge.interaction.stability import coupled_poles, poles, state_matrix
+
+    train, ctrl = vehicle
+    track = tracks[model]
+    P = track.shapes_at(train.point_x(track.span / 2 + train.length / 2))
+    assert np.any(~np.any(P.reshape(train.n_modules, -1) != 0, axis=1))  # some modules are off
+    full = poles(state_matrix(train, ctrl, P, track.omega, track.damping))
+    split = coupled_poles(train, ctrl, P, track.omega, track.damping)
+    assert split.freq == pytest.approx(full.freq, rel=1e-10)
+    assert split.zeta == pytest.approx(full.zeta, rel=1e-10)
+    assert split.max_real == pytest.approx(full.max_real, rel=1e-10)
+    gap = np.abs(full.eigenvalues[:, None] - split.eigenvalues[None, :]).min(axis=1)
+    assert gap.max() < 1e-8 * np.abs(full.eigenvalues).max()

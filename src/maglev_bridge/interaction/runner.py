@@ -22,7 +22,7 @@ from ..vehicle.control import build_controller
 from ..vehicle.train import build_train
 from . import irregularity, timestep
 from .coupling import SimulationError, simulate
-from .stability import poles, state_matrix
+from .stability import coupled_poles
 from .state import History
 
 log = logging.getLogger("maglev_bridge")
@@ -75,7 +75,7 @@ def _stability(train, ctrl, track, span: float) -> dict[str, Any]:
     """Linear stability of the coupled system with the train frozen, centred on the span."""
     frozen_nose = span / 2 + train.length / 2
     P = track.shapes_at(train.point_x(frozen_nose))
-    p = poles(state_matrix(train, ctrl, P, track.omega, track.damping))
+    p = coupled_poles(train, ctrl, P, track.omega, track.damping)
     return {
         "stable": p.stable,
         "least_damped_freq_hz": p.freq,

@@ -11,11 +11,16 @@ downward on the track (-P^T df) and upward on the frames (B df):
 
 G = [P, -E], E_a = [0, E]. The first-order state (X, X', c_hat, v_hat[, s]) gives the poles.
 With no bridge modes this is the controller on a rigid guideway (§7.4 of the model reference).
+A module whose force points are all off the structure (P rows zero) is decoupled from the
+bridge and from the other modules, so its poles are those of one module on a rigid guideway:
+``coupled_poles`` solves the modules on the structure together with the modes, and one module
+on a rigid guideway for all the others (the same eigenvalues, each once, at a fraction of the
+cost of the full matrix).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -94,9 +99,28 @@ def block_diag(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return out
 
 
+def coupled_poles(
+    train: Train, ctrl: Controller, P: np.ndarray, omega: np.ndarray, damping: np.ndarray
+) -> Poles:
+    """``poles`` of the coupled system (``state_matrix``), the decoupled modules off the
+    structure solved once, as one module on a rigid guideway."""
+    on = np.any(P.reshape(train.n_modules, -1) != 0.0, axis=1)
+    on_structure = replace(train, module_offsets=train.module_offsets[on])
+    A = state_matrix(on_structure, ctrl, P[np.repeat(on, 4)], omega, damping)
+    lam = [np.linalg.eigvals(A)]
+    if not on.all():  # every module off the structure has the poles of this one
+        one = replace(train, module_offsets=train.module_offsets[:1])
+        lam.append(np.linalg.eigvals(state_matrix(one, ctrl)))
+    return poles_of(np.concatenate(lam))
+
+
 def poles(A: np.ndarray, min_freq: float = 0.05) -> Poles:
     """Eigenvalues and the least-damped oscillatory pole above ``min_freq`` [Hz]."""
-    lam = np.linalg.eigvals(A)
+    return poles_of(np.linalg.eigvals(A), min_freq)
+
+
+def poles_of(lam: np.ndarray, min_freq: float = 0.05) -> Poles:
+    """The least-damped oscillatory pole above ``min_freq`` [Hz] among eigenvalues ``lam``."""
     osc = lam[lam.imag > 2 * np.pi * min_freq]
     zeta = -osc.real / np.abs(osc)
     k = int(np.argmin(zeta))
