@@ -23,3 +23,31 @@ def test_an_undocumented_column_is_found(tmp_path):
     table.parent.mkdir(parents=True)
     table.write_text("case,model,speed_kmh,new_column\nA_100,A,100,1\n")
     assert undocumented(SCHEMA, tmp_path, set(REPORTED)) == [f"{table}: new_column"]
+
+
+def test_the_results_diff_finds_a_relative_change_above_its_tolerance(tmp_path):
+    """``pipeline.diff`` (how a restructure is shown to leave every result unchanged): equal
+    trees and changes below rtol pass; a change above it, a missing key or file is named."""
+    import json
+
+    import numpy as np
+
+    from maglev_bridge.pipeline import diff, io
+
+    def tree(root, scale=1.0, extra=False):
+        (root / "metrics").mkdir(parents=True)
+        metrics = {"case": "A_100", "bridge_defl_max": 1.861e-3 * scale}
+        (root / "metrics/A_100.json").write_text(json.dumps(metrics | ({"x": 1} if extra else {})))
+        (root / "metrics/t.csv").write_text(f"case,v\nA,{0.4174 * scale!r}\nB,nan\n")
+        io.save_npz(root / "sim/A.npz", {"q": np.linspace(0, 1, 5) * scale}, {"case": "A"})
+        return root
+
+    old = tree(tmp_path / "old")
+    assert diff.compare(old, tree(tmp_path / "same", 1 + 1e-12)) == (3, [])
+    n, problems = diff.compare(old, tree(tmp_path / "moved", 1 + 1e-8))
+    assert n == 3 and len(problems) == 3
+    assert diff.compare(old, tree(tmp_path / "more", extra=True))[1] == [
+        f"{tmp_path / 'more/metrics/A_100.json'}: keys ['x']"
+    ]
+    (tmp_path / "same/sim/A.npz").unlink()
+    assert diff.compare(old, tmp_path / "same")[1] == [f"{tmp_path / 'same/sim/A.npz'}: missing"]

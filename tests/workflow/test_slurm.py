@@ -3,8 +3,8 @@ executor, workflow/profiles/slurm) gives the same results as the local run.
 
 Opt-in (it installs Debian's slurm and munge and starts daemons, as root): set MAGLEV_SLURM=1;
 .ci/run does. "Same" means every number agrees to 1e-10 relative: two local runs give the same
-bytes (tests/workflow/test_faults.py), but a SLURM job may see another CPU set, so OpenBLAS may split
-ARPACK's reductions over another number of threads.
+bytes (tests/workflow/test_faults.py), but a SLURM job may see another CPU set, so OpenBLAS may
+split ARPACK's reductions over another number of threads.
 """
 
 import json
