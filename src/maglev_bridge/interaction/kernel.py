@@ -90,17 +90,29 @@ def module_force_acc(model, guess, acc_f):
 
 
 @njit(cache=True, inline="always")
-def evaluate(model, s, chunk, r, P, q_new, free, acc_f, guess, w):
+def point_constants(model):
+    """The scalars of the force-point law packed in one array for the innermost loop (numba
+    reads a flat array there faster than the fields of ``Model``): beta dt^2, dt / 2, the gains
+    i0, kp, kv, ka, ki, k_m, c0, the observer's Q row of v_hat, the four point offsets."""
+    out = np.empty(15)
+    out[0], out[1] = model.beta * model.dt**2, 0.5 * model.dt
+    out[2:9] = model.gains
+    out[9:11] = model.Q_obs[1]
+    out[11:15] = model.offsets
+    return out
+
+
+@njit(cache=True, inline="always")
+def evaluate(
+    c, P, q_new, udd_free, uz_free, obs_v, active, irr_n, gap_old, integral_old, acc_f, guess, w
+):
     """One fixed-point evaluation: gaps from trial modal displacements ``q_new`` and module
     motions, then per force point the observer, the current (eq. 3) and the force (eq. 6);
-    fills w = (gap, acc, integral, current, force). Returns max |df|."""
-    udd_free, uz_free, obs_v = free[6], free[7], free[9]
+    fills w = (gap, acc, integral, current, force). Returns max |df|. ``c``: ``point_constants``."""
     gap, acc, integral, current, force = w[0], w[1], w[2], w[3], w[4]
-    bdt2 = model.beta * model.dt**2
-    i0, kp, kv, ka, ki, km, c0 = model.gains
-    xo, q_obs, half_dt = model.offsets, model.Q_obs[1], 0.5 * model.dt
-    irr_n = chunk.profile[r if chunk.profile.shape[0] > 1 else 0]
-    active, gap_old, integral_old = chunk.active[r], s.gap, s.integral
+    bdt2, half_dt, i0, kp, kv, ka, ki, km, c0 = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]
+    q_obs = c[9:11]
+    xo = c[11:15]
     err = 0.0
     for j in range(len(guess)):
         mod, p = j // 4, j % 4
@@ -122,12 +134,14 @@ def evaluate(model, s, chunk, r, P, q_new, free, acc_f, guess, w):
 
 
 @njit(cache=True, inline="always")
-def iterate_forces(model, s, chunk, r, P, on, n_on, free, guess, Pf, acc_f, w, q_new):
+def iterate_forces(model, s, chunk, r, P, on, n_on, free, guess, Pf, acc_f, w, q_new, consts):
     """Fixed-point iteration of the step's forces from the extrapolated ``guess`` (converged
     forces left in ``guess``, their modal load in ``Pf``, the trial modal displacements in
     ``q_new``). Returns (status, iterations, err)."""
     bdt2 = model.beta * model.dt**2
     q_free = free[3]
+    active_r = chunk.active[r]
+    irr_n = chunk.profile[r if chunk.profile.shape[0] > 1 else 0]
     inv_d, inv_q, proportional, tol = model.inv_q_diag, model.inv_q, model.proportional, model.tol
     err = 0.0
     for it in range(1, model.max_iterations + 1):
@@ -138,7 +152,21 @@ def iterate_forces(model, s, chunk, r, P, on, n_on, free, guess, Pf, acc_f, w, q
         else:
             q_new[:] = q_free - bdt2 * (inv_q @ Pf)
         module_force_acc(model, guess, acc_f)
-        err = evaluate(model, s, chunk, r, P, q_new, free, acc_f, guess, w)
+        err = evaluate(
+            consts,
+            P,
+            q_new,
+            free[6],
+            free[7],
+            free[9],
+            active_r,
+            irr_n,
+            s.gap,
+            s.integral,
+            acc_f,
+            guess,
+            w,
+        )
         if err < tol:
             return OK, it, err
         guess[:] = w[4]
@@ -166,11 +194,11 @@ def accept(model, s, free, guess, Pf, acc_f, w):
 
 
 @njit(cache=True, inline="always")
-def store(h, n, s, current, iterations):
+def store(h, n, q, qdd, force, gap, current, udd, iterations):
     """Column n of the histories."""
-    h.q[:, n], h.qdd[:, n] = s.q, s.qdd
-    h.force[:, n], h.gap[:, n], h.current[:, n] = s.force, s.gap, current
-    h.body_acc[:, n], h.frame_acc[:, n] = s.udd[:, 0], s.udd[:, 1]
+    h.q[:, n], h.qdd[:, n] = q, qdd
+    h.force[:, n], h.gap[:, n], h.current[:, n] = force, gap, current
+    h.body_acc[:, n], h.frame_acc[:, n] = udd[:, 0], udd[:, 1]
     h.iterations[n] = iterations
 
 
@@ -186,7 +214,9 @@ def advance(n0, n1, chunk, model, s, h):
     acc_f = np.empty((n_pts // 4, 3))
     q_new = np.empty(n_q)
     force, force_prev, table, stride = s.force, s.force_prev, model.table, model.stride
-    w = np.empty((5, n_pts))  # gap, acc, integral, current, force of the last evaluation
+    # gap, acc, integral, current, force of the last evaluation
+    w = (np.empty(n_pts), np.empty(n_pts), np.empty(n_pts), np.empty(n_pts), np.empty(n_pts))
+    consts = point_constants(model)
     for n in range(n0, n1):
         r = n - n0
         n_on = magnet_shapes(chunk, r, table, P, on)
@@ -194,7 +224,7 @@ def advance(n0, n1, chunk, model, s, h):
         for j in range(n_pts):
             guess[j] = 2.0 * force[j] - force_prev[j]  # linear extrapolation
         status, it, err = iterate_forces(
-            model, s, chunk, r, P, on, n_on, free, guess, Pf, acc_f, w, q_new
+            model, s, chunk, r, P, on, n_on, free, guess, Pf, acc_f, w, q_new, consts
         )
         if status != OK:
             return status, n, err
@@ -202,5 +232,5 @@ def advance(n0, n1, chunk, model, s, h):
             return GAP_OUT_OF_RANGE, n, err
         accept(model, s, free, guess, Pf, acc_f, w)
         if n % stride == 0:
-            store(h, n // stride, s, w[3], it)
+            store(h, n // stride, s.q, s.qdd, s.force, s.gap, w[3], s.udd, it)
     return OK, n1, 0.0

@@ -88,6 +88,7 @@ def files(old: Path, new: Path, rtol: float) -> list[str]:
 def _column(a, b) -> tuple[np.ndarray, np.ndarray]:
     if a.dtype.kind in "fiub" and b.dtype.kind in "fiub":
         return a.to_numpy(float), b.to_numpy(float)
+
     def text(column) -> np.ndarray:  # missing cells compare equal to each other
         return np.array(["<missing>" if v != v or v is None else str(v) for v in column])
 
