@@ -7,11 +7,11 @@ import numpy as np
 import pytest
 
 from maglev_bridge.analysis import signals
-from maglev_bridge.interaction.coupling import SimulationError, simulate
+from maglev_bridge.interaction.coupling import SimulationError
+from maglev_bridge.interaction.runner import run_case
 from maglev_bridge.structure.bridge import build_mesh
 from maglev_bridge.structure.modes import extract
 from maglev_bridge.structure.static import uniform_line_load
-from maglev_bridge.structure.track import modal_track
 
 SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation")
 
@@ -25,32 +25,38 @@ def uniform_load_deflection(config, model, line_load):
     return {"girder": out["girder_0"], "rail": out.get("rail_0")}
 
 
+def with_simulation(sections, **overrides):
+    """The run's config sections with simulation keys overridden."""
+    return sections | {"simulation": sections["simulation"] | overrides}
+
+
 @pytest.mark.parametrize("model", ["A", "B"])
-def test_crawl_speed_gives_the_static_deflection(config, vehicle, tracks, model):
+def test_crawl_speed_gives_the_static_deflection(config, bases, sections, vehicle, model):
     """At 2 m/s the 48 m train covering the span is a uniform load 4 f0 / pitch; the coupled
     mid-span deflections equal the static FE ones. Measured: girder +0.05-0.08 % (a trace of
-    dynamics at 2 m/s), rail +0.5 % (its local bending also truncates at 150 Hz)."""
-    train, ctrl = vehicle
-    sim = dict(config["simulation"], dt=2e-3, free_vibration=0.0)
-    r = simulate(tracks[model], train, ctrl, 2.0, sim, f"crawl_{model}")
+    dynamics at 2 m/s), rail +0.5 % (its local bending also truncates at 150 Hz). The quasi-
+    static run takes dt = 2 ms, which the period-error guard (written for the dynamics) would
+    refuse, so the guard is opened for it."""
+    train, _ = vehicle
+    guard = sections["simulation"]["dt_guard"] | {"period_error": 1.0}
+    crawl = with_simulation(sections, dt=2e-3, free_vibration=0.0, dt_guard=guard)
+    r, _ = run_case(bases[model], {"model": model, "speed_kmh": 7.2}, crawl, f"crawl_{model}")
     static = uniform_load_deflection(config, model, 4 * train.static_force / train.module_pitch)
     assert r["bridge_disp"].max() == pytest.approx(static["girder"], rel=3e-3)
     if model == "A":
         assert r["rail_disp"].max() == pytest.approx(static["rail"], rel=1e-2)
 
 
-def test_iteration_limit_stops_the_run_naming_the_case(config, vehicle, tracks):
-    train, ctrl = vehicle
-    sim = dict(config["simulation"], dt=5e-4, max_iterations=1)
+def test_iteration_limit_stops_the_run_naming_the_case(bases, sections):
+    one = with_simulation(sections, max_iterations=1)
     with pytest.raises(SimulationError, match=r"case A_test: force iteration did not converge"):
-        simulate(tracks["A"], train, ctrl, 100 / 3.6, sim, "A_test")
+        run_case(bases["A"], {"model": "A", "speed_kmh": 100.0}, one, "A_test")
 
 
-def test_gap_leaving_its_limits_stops_the_run(config, vehicle, tracks):
-    train, ctrl = vehicle
-    sim = dict(config["simulation"], dt=5e-4, gap_limits=[0.00799, 0.00801])
+def test_gap_leaving_its_limits_stops_the_run(bases, sections):
+    narrow = with_simulation(sections, gap_limits=[0.00799, 0.00801])
     with pytest.raises(SimulationError, match=r"case B_test: gap left \[8.0, 8.0\] mm"):
-        simulate(tracks["B"], train, ctrl, 100 / 3.6, sim, "B_test")
+        run_case(bases["B"], {"model": "B", "speed_kmh": 100.0}, narrow, "B_test")
 
 
 def test_unstable_coupled_system_is_refused(tmp_path, config):
@@ -87,20 +93,15 @@ def peak_80hz(r):
 
 
 @pytest.fixture(scope="module")
-def reference_runs(config, vehicle, tracks):
-    train, ctrl = vehicle
-    return {
-        m: peak_80hz(simulate(tracks[m], train, ctrl, 100 / 3.6, config["simulation"], m))
-        for m in "AB"
-    }
+def reference_runs(default_runs):
+    return {m: peak_80hz(r) for m, r in default_runs.items()}
 
 
 @pytest.mark.parametrize("model", ["A", "B"])
-def test_default_time_step_is_converged(config, vehicle, tracks, reference_runs, model):
+def test_default_time_step_is_converged(config, bases, sections, reference_runs, model):
     """Halving dt moves the peak 80 Hz-filtered mid-span accelerations by < 2 %."""
-    train, ctrl = vehicle
-    sim = dict(config["simulation"], dt=config["simulation"]["dt"] / 2)
-    fine = peak_80hz(simulate(tracks[model], train, ctrl, 100 / 3.6, sim, model))
+    half = with_simulation(sections, dt=config["simulation"]["dt"] / 2)
+    fine = peak_80hz(run_case(bases[model], config["cases"][f"{model}_100"], half, model)[0])
     for key, value in fine.items():
         assert reference_runs[model][key] == pytest.approx(value, rel=0.02), key
 
@@ -115,25 +116,12 @@ CUTOFF_A = pytest.mark.xfail(
 
 
 @pytest.mark.parametrize("model", [pytest.param("A", marks=CUTOFF_A), "B"])
-def test_default_mode_cutoff_is_converged(config, vehicle, reference_runs, model):
+def test_default_mode_cutoff_is_converged(config, sections, reference_runs, model):
     """Raising the modal cut-off from 150 to 250 Hz moves them by < 2 %."""
-    train, ctrl = vehicle
-    basis = extract(
-        build_mesh(config["bridge"], config["track"], model),
-        250.0,
-        config["modal"]["local_energy_share"],
-    )
-    track = modal_track(
-        basis,
-        np.arange(len(basis["freq"])),
-        config["bridge"]["damping"],
-        train.magnet_length,
-        config["simulation"]["shape_step"],
-        config["bridge"]["span"],
-        config["electromagnet"]["load_model"],
-        config["track"]["fastener_damping"],
-    )
-    wide = peak_80hz(simulate(track, train, ctrl, 100 / 3.6, config["simulation"], model))
+    mesh = build_mesh(config["bridge"], config["track"], model)
+    basis = extract(mesh, 250.0, config["modal"]["local_energy_share"])
+    case = config["cases"][f"{model}_100"]
+    wide = peak_80hz(run_case(basis, case, sections, model)[0])
     for key, value in wide.items():
         assert reference_runs[model][key] == pytest.approx(value, rel=0.02), key
 
