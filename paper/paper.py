@@ -192,8 +192,8 @@ figure("fig13_local_modes", "Fig. 13. Local F-rail modes (F-rail relative to the
 # %% tags=["remove-input"]
 display(Markdown(
     f"**Deflections.** The mid-span bridge deflection is {A['bridge_defl_max'] * mm:.3f} mm in A "
-    f"and {B['bridge_defl_max'] * mm:.3f} mm in B (paper {paper("bridge_defl_A", "bridge_defl_B")} mm). The F-rail deflects "
-    f"{A['rail_defl_max'] * mm:.3f} mm overall (paper {paper("rail_defl_A")} mm), of which "
+    f"and {B['bridge_defl_max'] * mm:.3f} mm in B (paper {paper('bridge_defl_A', 'bridge_defl_B')} mm). The F-rail deflects "
+    f"{A['rail_defl_max'] * mm:.3f} mm overall (paper {paper('rail_defl_A')} mm), of which "
     f"{A['rail_local_defl_max'] * mm:.3f} mm, {100 * A['rail_local_share']:.1f} %, is its local "
     f"deformation (paper {paper('rail_local_defl_A')} mm, {paper('rail_local_share')} %)."))
 figure("fig07_deflections", "Fig. 7. Mid-span dynamic deflections of the F-rail and the bridges.")
