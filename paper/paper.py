@@ -178,8 +178,8 @@ display(Markdown(
     f"{modal['f1_B']:.3f} Hz in model B (paper: {paper('f1_model_A')} Hz). The lowest F-rail local mode is at "
     f"{modal['first_local']:.1f} Hz; the {modal['n_local_below']} local modes below "
     f"{modal['band_below']:.0f} Hz span {modal['local_band'][0]:.1f}-"
-    f"{modal['local_band'][1]:.1f} Hz, densest between 64 and 74 Hz; no bridge mode lies in "
-    f"{lo:g}-{hi:g} Hz."))
+    f"{modal['local_band'][1]:.1f} Hz, densest inside the paper's {lo:g}-{hi:g} Hz, where no "
+    "bridge mode lies."))
 table(table2)
 display(Markdown("*Table 2. Typical overall modes of A and B and six local F-rail modes of A.*"))
 figure("fig06_modal_distribution", "Fig. 6. Modal distribution of model A within 100 Hz.")
