@@ -22,10 +22,10 @@ quantities:
   static_defl: [m, "static mid-span deflection under the uniform train load (FE)"]
   daf: [-, "dynamic amplification: bridge_defl_max / static_defl"]
   # accelerations after the zero-phase 4th-order Butterworth low-pass of config metrics.lowpass
-  bridge_acc20_max: [m/s^2, "max |bridge acceleration| after the 20 Hz low-pass"]
-  bridge_acc80_max: [m/s^2, "max |bridge acceleration| after the 80 Hz low-pass"]
-  rail_acc20_max: [m/s^2, "max |F-rail acceleration| after the 20 Hz low-pass"]
-  rail_acc80_max: [m/s^2, "max |F-rail acceleration| after the 80 Hz low-pass"]
+  bridge_acc20_max: [m/s^2, "max absolute bridge acceleration after the 20 Hz low-pass"]
+  bridge_acc80_max: [m/s^2, "max absolute bridge acceleration after the 80 Hz low-pass"]
+  rail_acc20_max: [m/s^2, "max absolute F-rail acceleration after the 20 Hz low-pass"]
+  rail_acc80_max: [m/s^2, "max absolute F-rail acceleration after the 80 Hz low-pass"]
   # spectral peaks of the unfiltered accelerations in the acc_bands (fundamental 2-20 Hz, local 55-75 Hz)
   bridge_acc_fundamental_freq: [Hz, "bridge acceleration spectrum: peak frequency in the fundamental band"]
   bridge_acc_fundamental_amp: [m/s^2, "bridge acceleration spectrum: peak amplitude in the fundamental band"]
@@ -80,10 +80,10 @@ quantities:
   excitation_freq: [Hz, "v / mode wavelength (eq. 10)"]
   rail_acc_peak_freq: [Hz, "peak of the mode pair's F-rail acceleration spectrum"]
   rail_acc_peak_amp: [m/s^2, "its amplitude"]
-  rail_acc_max_entering: [m/s^2, "max |F-rail acceleration of the pair| while the train enters"]
+  rail_acc_max_entering: [m/s^2, "max absolute F-rail acceleration of the pair while the train enters"]
   rail_acc_max_covering: [m/s^2, "... while it covers the span"]
   rail_acc_max_leaving: [m/s^2, "... while it leaves"]
-  load_max_entering: [N/kg^0.5, "max |generalised load| of the mode while the train enters"]
+  load_max_entering: [N/kg^0.5, "max absolute generalised load of the mode while the train enters"]
   load_max_covering: [N/kg^0.5, "... while it covers the span"]
   load_max_leaving: [N/kg^0.5, "... while it leaves"]
   # track-parameter study

@@ -37,8 +37,13 @@ def readme(schema: dict[str, Any]) -> str:
     parts = [INTRO]
     for path, names in schema["files"].items():
         parts.append(f"\n## `{path}`\n\n| key / column | unit | meaning |\n|---|---|---|")
-        parts += [f"| `{n}` | {q[n][0]} | {q[n][1]} |" for n in names]
+        parts += [f"| `{n}` | {q[n][0]} | {_cell(q[n][1])} |" for n in names]
     return "\n".join(parts) + "\n"
+
+
+def _cell(text: str) -> str:
+    """A markdown table cell: pipes escaped, angle brackets kept visible."""
+    return text.replace("|", "\\|").replace("<", "&lt;").replace(">", "&gt;")
 
 
 def _keys(path: Path) -> list[str]:
