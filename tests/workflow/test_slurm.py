@@ -105,7 +105,8 @@ def local_results(tmp_path_factory):
 def test_sweep_through_slurm_matches_local(cluster, tmp_path, local_results):
     path = scratch(tmp_path / "slurm")
     output = run(path, "slurm")
-    # modal A, B, one grouped job for both simulations, modal_summary, 2 metrics, the sweep
-    assert output.count("has been submitted with SLURM jobid") == 7, output[-3000:]
+    # modal A, B, the kernel's compilation, one grouped job for both simulations,
+    # modal_summary, 2 metrics, the sweep
+    assert output.count("has been submitted with SLURM jobid") == 8, output[-3000:]
     assert "Group job sims" in output  # short simulations share one SLURM job
     assert_same(local_results, numbers(path))
