@@ -21,9 +21,10 @@ from .state import GAP_OUT_OF_RANGE, NO_CONVERGENCE, OK
 
 
 @njit(cache=True, inline="always")
-def magnet_shapes(chunk, r, table, P, on):
-    """Rows of ``P`` at the active force points of step row ``r``; their indices go to ``on``.
-    Returns their number."""
+def magnet_shapes(chunk, r, table, P, PT, on):
+    """Rows of ``P`` at the active force points of step row ``r``, and the same shapes as the
+    first columns of ``PT`` (modes x active points, so that the modal sums at the magnets run
+    along contiguous memory); the points' indices go to ``on``. Returns their number."""
     active, rows, weights = chunk.active[r], chunk.rows[r], chunk.weights[r]
     n_on = 0
     for j in range(P.shape[0]):
@@ -33,8 +34,25 @@ def magnet_shapes(chunk, r, table, P, on):
         n_on += 1
         k, w = rows[j], weights[j]
         for m in range(P.shape[1]):
-            P[j, m] = table[k, m] * (1.0 - w) + table[k + 1, m] * w
+            value = table[k, m] * (1.0 - w) + table[k + 1, m] * w
+            P[j, m] = value
+            PT[m, n_on - 1] = value
     return n_on
+
+
+@njit(cache=True, inline="always")
+def line_displacement(PT, on, n_on, q, w_on, out):
+    """out[j] = sum_m phi_m(x_j) q_m at the active points (0 elsewhere), each sum in mode
+    order, as an update along the points (vectorised)."""
+    for i in range(n_on):
+        w_on[i] = 0.0
+    for m in range(PT.shape[0]):
+        qm = q[m]
+        for i in range(n_on):
+            w_on[i] += PT[m, i] * qm
+    out[:] = 0.0
+    for i in range(n_on):
+        out[on[i]] = w_on[i]
 
 
 @njit(cache=True, inline="always")
@@ -103,12 +121,11 @@ def point_constants(model):
 
 
 @njit(cache=True, inline="always")
-def evaluate(
-    c, P, q_new, udd_free, uz_free, obs_v, active, irr_n, gap_old, integral_old, acc_f, guess, w
-):
-    """One fixed-point evaluation: gaps from trial modal displacements ``q_new`` and module
-    motions, then per force point the observer, the current (eq. 3) and the force (eq. 6);
-    fills w = (gap, acc, integral, current, force). Returns max |df|. ``c``: ``point_constants``."""
+def evaluate(c, line, udd_free, uz_free, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
+    """One fixed-point evaluation: gaps from the line displacement at the points (``line``,
+    from the trial modal displacements) and the module motions, then per force point the
+    observer, the current (eq. 3) and the force (eq. 6); fills w = (gap, acc, integral,
+    current, force). Returns max |df|. ``c``: ``point_constants``."""
     gap, acc, integral, current, force = w[0], w[1], w[2], w[3], w[4]
     bdt2, half_dt, i0, kp, kv, ka, ki, km, c0 = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]
     q_obs = c[9:11]
@@ -116,10 +133,7 @@ def evaluate(
     err = 0.0
     for j in range(len(guess)):
         mod, p = j // 4, j % 4
-        wr = 0.0
-        if active[j]:
-            for m in range(P.shape[1]):
-                wr += P[j, m] * q_new[m]
+        wr = line[j]
         am_f = acc_f[mod, 1] + acc_f[mod, 2] * xo[p]
         am = udd_free[mod, 1] + udd_free[mod, 2] * xo[p] + am_f
         zm = uz_free[mod, 1] + uz_free[mod, 2] * xo[p] + bdt2 * am_f
@@ -134,13 +148,13 @@ def evaluate(
 
 
 @njit(cache=True, inline="always")
-def iterate_forces(model, s, chunk, r, P, on, n_on, free, guess, Pf, acc_f, w, q_new, consts):
+def iterate_forces(model, s, chunk, r, P, PT, on, n_on, free, guess, Pf, acc_f, w, work, consts):
     """Fixed-point iteration of the step's forces from the extrapolated ``guess`` (converged
     forces left in ``guess``, their modal load in ``Pf``, the trial modal displacements in
-    ``q_new``). Returns (status, iterations, err)."""
+    ``work[0]``). Returns (status, iterations, err)."""
+    q_new, w_on, line = work
     bdt2 = model.beta * model.dt**2
     q_free = free[3]
-    active_r = chunk.active[r]
     irr_n = chunk.profile[r if chunk.profile.shape[0] > 1 else 0]
     inv_d, inv_q, proportional, tol = model.inv_q_diag, model.inv_q, model.proportional, model.tol
     err = 0.0
@@ -152,20 +166,9 @@ def iterate_forces(model, s, chunk, r, P, on, n_on, free, guess, Pf, acc_f, w, q
         else:
             q_new[:] = q_free - bdt2 * (inv_q @ Pf)
         module_force_acc(model, guess, acc_f)
+        line_displacement(PT, on, n_on, q_new, w_on, line)
         err = evaluate(
-            consts,
-            P,
-            q_new,
-            free[6],
-            free[7],
-            free[9],
-            active_r,
-            irr_n,
-            s.gap,
-            s.integral,
-            acc_f,
-            guess,
-            w,
+            consts, line, free[6], free[7], free[9], irr_n, s.gap, s.integral, acc_f, guess, w
         )
         if err < tol:
             return OK, it, err
@@ -208,23 +211,24 @@ def advance(n0, n1, chunk, model, s, h):
     Returns (status, step, max |df|): ``OK``, ``NO_CONVERGENCE`` or ``GAP_OUT_OF_RANGE``."""
     n_pts, n_q = len(s.force), len(s.q)
     P = np.empty((n_pts, n_q))
+    PT = np.empty((n_q, n_pts))
     Pf = np.empty(n_q)
     on = np.empty(n_pts, dtype=np.int64)
     guess = np.empty(n_pts)
     acc_f = np.empty((n_pts // 4, 3))
-    q_new = np.empty(n_q)
+    work = (np.empty(n_q), np.empty(n_pts), np.empty(n_pts))  # q_new, w_on, line
     force, force_prev, table, stride = s.force, s.force_prev, model.table, model.stride
     # gap, acc, integral, current, force of the last evaluation
     w = (np.empty(n_pts), np.empty(n_pts), np.empty(n_pts), np.empty(n_pts), np.empty(n_pts))
     consts = point_constants(model)
     for n in range(n0, n1):
         r = n - n0
-        n_on = magnet_shapes(chunk, r, table, P, on)
+        n_on = magnet_shapes(chunk, r, table, P, PT, on)
         free = free_motion(model, s)
         for j in range(n_pts):
             guess[j] = 2.0 * force[j] - force_prev[j]  # linear extrapolation
         status, it, err = iterate_forces(
-            model, s, chunk, r, P, on, n_on, free, guess, Pf, acc_f, w, q_new, consts
+            model, s, chunk, r, P, PT, on, n_on, free, guess, Pf, acc_f, w, work, consts
         )
         if status != OK:
             return status, n, err
