@@ -85,13 +85,12 @@ def tracks(config, bases, vehicle):
     }
 
 
-RUN_SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation")
-
-
 @pytest.fixture(scope="session")
 def sections(config):
     """The config sections a coupled run of a base model reads (``runner.run_case``)."""
-    return {k: config[k] for k in RUN_SECTIONS}
+    from maglev_bridge.interaction.runner import run_sections
+
+    return run_sections(config)
 
 
 @pytest.fixture(scope="session")

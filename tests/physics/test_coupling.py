@@ -8,12 +8,10 @@ import pytest
 
 from maglev_bridge.analysis import signals
 from maglev_bridge.interaction.coupling import SimulationError
-from maglev_bridge.interaction.runner import run_case
+from maglev_bridge.interaction.runner import run_case, run_sections
 from maglev_bridge.structure.bridge import build_mesh
 from maglev_bridge.structure.modes import extract
 from maglev_bridge.structure.static import uniform_line_load
-
-SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation")
 
 
 def uniform_load_deflection(config, model, line_load):
@@ -77,7 +75,7 @@ def test_unstable_coupled_system_is_refused(tmp_path, config):
             "A_unstable",
             {"model": "A", "speed_kmh": 100.0},
             modal_npz,
-            {key: config[key] for key in SECTIONS} | {"bridge": bridge},
+            run_sections(config) | {"bridge": bridge},
             out,
         )
     assert not out.exists()
@@ -132,7 +130,7 @@ def identified_case(config, model):
 
     spec = ident.unknowns(config["identification"]["unknowns"])
     cfg = ident.apply(config, config["identification"]["identified"], spec)
-    return {k: cfg[k] for k in SECTIONS}, {"model": model, "speed_kmh": 100.0}
+    return run_sections(cfg), {"model": model, "speed_kmh": 100.0}
 
 
 @pytest.fixture(scope="module")
@@ -201,3 +199,30 @@ def test_stability_of_the_modules_on_the_structure_is_that_of_the_whole_train(
     assert split.max_real == pytest.approx(full.max_real, rel=1e-10)
     gap = np.abs(full.eigenvalues[:, None] - split.eigenvalues[None, :]).min(axis=1)
     assert gap.max() < 1e-8 * np.abs(full.eigenvalues).max()
+
+
+@pytest.mark.parametrize("where", ["rigid guideway", "train before the span", "train on it"])
+def test_coupled_poles_at_the_ends(tracks, vehicle, where):
+    """At the ends of the split: no shapes (a rigid guideway), every module off the structure
+    (the train before the span: modes and modules decouple), every module on it (a train
+    shortened to the modules that fit on the span); against the full state matrix."""
+    from dataclasses import replace
+
+    from maglev_bridge.interaction.stability import coupled_poles, poles, state_matrix
+
+    train, ctrl = vehicle
+    track = tracks["A"]
+    if where == "rigid guideway":
+        full, split = poles(state_matrix(train, ctrl)), coupled_poles(train, ctrl)
+    else:
+        if where == "train on it":
+            train = replace(train, module_offsets=train.module_offsets[:6])  # 19.2 m of 25 m
+        nose = -1.0 if where == "train before the span" else track.span - 2.0
+        P = track.shapes_at(train.point_x(nose))
+        on = np.any(P.reshape(train.n_modules, -1) != 0, axis=1)
+        assert on.all() if where == "train on it" else not on.any()
+        full = poles(state_matrix(train, ctrl, P, track.omega, track.damping))
+        split = coupled_poles(train, ctrl, P, track.omega, track.damping)
+    assert split.freq == pytest.approx(full.freq, rel=1e-10)
+    assert split.zeta == pytest.approx(full.zeta, rel=1e-10)
+    assert split.max_real == pytest.approx(full.max_real, rel=1e-10)

@@ -113,14 +113,13 @@ def evaluate(
     of ``compare.MEASURES`` (numbers in the paper's units, relations as 1 / 0); an unstable or
     failed run gives ``stable`` 0 and no values."""
     from ..interaction.coupling import SimulationError
-    from ..interaction.runner import run_case
+    from ..interaction.runner import run_case, run_sections
     from . import metrics
 
     cfg = apply(config, sample, spec)
     speed = cfg["identification"]["speed_kmh"]
     res: dict[str, Any] = {"prominence": cfg["metrics"]["prominence"]}
-    sections = {k: cfg[k] for k in ("bridge", "track", "train", "electromagnet", "controller")}
-    sections |= {"simulation": cfg["simulation"], "irregularity": cfg["irregularity"]}
+    sections = run_sections(cfg)
     try:
         for model in PAPER_MODELS:
             case = {"model": model, "speed_kmh": speed}

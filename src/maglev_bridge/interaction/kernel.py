@@ -153,7 +153,7 @@ def iterate_forces(model, s, chunk, r, P, PT, on, n_on, free, guess, Pf, acc_f, 
     forces left in ``guess``, their modal load in ``Pf``, the trial modal displacements in
     ``work[0]``). Returns (status, iterations, err)."""
     q_new, w_on, line = work
-    bdt2 = model.beta * model.dt**2
+    bdt2 = consts[0]
     q_free = free[3]
     irr_n = chunk.profile[r if chunk.profile.shape[0] > 1 else 0]
     inv_d, inv_q, proportional, tol = model.inv_q_diag, model.inv_q, model.proportional, model.tol
@@ -197,11 +197,11 @@ def accept(model, s, free, guess, Pf, acc_f, w):
 
 
 @njit(cache=True, inline="always")
-def store(h, n, q, qdd, force, gap, current, udd, iterations):
+def store(h, n, s, current, iterations):
     """Column n of the histories."""
-    h.q[:, n], h.qdd[:, n] = q, qdd
-    h.force[:, n], h.gap[:, n], h.current[:, n] = force, gap, current
-    h.body_acc[:, n], h.frame_acc[:, n] = udd[:, 0], udd[:, 1]
+    h.q[:, n], h.qdd[:, n] = s.q, s.qdd
+    h.force[:, n], h.gap[:, n], h.current[:, n] = s.force, s.gap, current
+    h.body_acc[:, n], h.frame_acc[:, n] = s.udd[:, 0], s.udd[:, 1]
     h.iterations[n] = iterations
 
 
@@ -236,5 +236,5 @@ def advance(n0, n1, chunk, model, s, h):
             return GAP_OUT_OF_RANGE, n, err
         accept(model, s, free, guess, Pf, acc_f, w)
         if n % stride == 0:
-            store(h, n // stride, s.q, s.qdd, s.force, s.gap, w[3], s.udd, it)
+            store(h, n // stride, s, w[3], it)
     return OK, n1, 0.0

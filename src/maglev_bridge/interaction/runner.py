@@ -26,6 +26,12 @@ from .stability import coupled_poles
 from .state import History
 
 log = logging.getLogger("maglev_bridge")
+SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation", "irregularity")
+
+
+def run_sections(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """The config sections a coupled run reads (``irregularity`` only for a seeded case)."""
+    return {k: config[k] for k in SECTIONS if k in config}
 
 
 def case_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray:

@@ -100,14 +100,24 @@ def block_diag(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def coupled_poles(
-    train: Train, ctrl: Controller, P: np.ndarray, omega: np.ndarray, damping: np.ndarray
+    train: Train,
+    ctrl: Controller,
+    P: np.ndarray | None = None,
+    omega: np.ndarray | None = None,
+    damping: np.ndarray | None = None,
 ) -> Poles:
-    """``poles`` of the coupled system (``state_matrix``), the decoupled modules off the
-    structure solved once, as one module on a rigid guideway."""
-    on = np.any(P.reshape(train.n_modules, -1) != 0.0, axis=1)
-    on_structure = replace(train, module_offsets=train.module_offsets[on])
-    A = state_matrix(on_structure, ctrl, P[np.repeat(on, 4)], omega, damping)
-    lam = [np.linalg.eigvals(A)]
+    """``poles`` of the system of ``state_matrix``, the decoupled modules off the structure
+    (all of them with P None: a rigid guideway) solved once, as one module on a rigid
+    guideway."""
+    if P is None:
+        on = np.zeros(train.n_modules, dtype=bool)
+    else:
+        on = np.any(P.reshape(train.n_modules, -1) != 0.0, axis=1)
+    lam = []
+    if P is not None:  # the modes with the modules on the structure (perhaps none)
+        on_structure = replace(train, module_offsets=train.module_offsets[on])
+        A = state_matrix(on_structure, ctrl, P[np.repeat(on, 4)], omega, damping)
+        lam.append(np.linalg.eigvals(A))
     if not on.all():  # every module off the structure has the poles of this one
         one = replace(train, module_offsets=train.module_offsets[:1])
         lam.append(np.linalg.eigvals(state_matrix(one, ctrl)))

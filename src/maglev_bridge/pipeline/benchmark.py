@@ -11,13 +11,12 @@ import time
 from functools import partial
 from pathlib import Path
 
-from ..interaction.runner import run_case
+from ..interaction.runner import run_case, run_sections
 from ..structure.bridge import build_mesh
 from ..structure.modes import extract
 from . import config as cfg
 
 CONFIG = Path(__file__).resolve().parents[3] / "workflow" / "config" / "config.yaml"
-SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation")
 
 
 def best_of(repeat: int, job):
@@ -36,7 +35,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--repeat", type=int, default=3)
     args = parser.parse_args(argv)
     c = cfg.load(args.config)
-    sections = {k: c[k] for k in SECTIONS}
+    sections = run_sections(c)
     print(f"{'stage':<22}{'best [s]':>10}{'steps/s':>12}")
     for model in ("A", "B"):
         mesh = build_mesh(c["bridge"], c["track"], model)

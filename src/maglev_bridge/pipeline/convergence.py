@@ -18,12 +18,11 @@ import pandas as pd
 from ..analysis import identification as ident
 from ..analysis import metrics
 from ..interaction import timestep
-from ..interaction.runner import run_case
+from ..interaction.runner import run_case, run_sections
 from ..structure.bridge import build_mesh
 from ..structure.modes import extract
 from . import io
 
-SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulation", "irregularity")
 COLUMNS = ("bridge_acc80_max", "rail_acc80_max", "bridge_defl_max")
 
 
@@ -47,7 +46,7 @@ def convergence_stage(
             trials = [(2 * dt, basis, cfg["modal"]["f_max"]), (dt, basis, cfg["modal"]["f_max"])]
             trials += [(dt / 2, basis, cfg["modal"]["f_max"]), (dt, wide, f_max_check)]
             for step, b, f_max in trials:
-                sections = {k: cfg[k] for k in SECTIONS}
+                sections = run_sections(cfg)
                 sections["simulation"] = cfg["simulation"] | {"dt": step}
                 case = {"model": model, "speed_kmh": config["identification"]["speed_kmh"]}
                 run, meta = run_case(b, case, sections, f"{name} {model} dt={step:g}")

@@ -12,7 +12,7 @@ from typing import Any
 from ..analysis.compare import MEASURES
 from ..analysis.identification import set_key
 from ..interaction import timestep
-from ..interaction.stability import poles, state_matrix
+from ..interaction.stability import coupled_poles
 from ..structure.bridge import geometry_problems
 from ..vehicle.control import build_controller
 from ..vehicle.train import build_train
@@ -114,8 +114,9 @@ def run_size(case: dict[str, Any], sections: dict[str, dict[str, Any]], n_modes:
 
 def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
     """Every variant's train and controller must build (a positive levitation stiffness) and
-    levitate stably on a rigid guideway (``stability.poles``, no bridge mode): unstable gains
-    are refused before any job; the coupled check with the bridge modes follows in the run."""
+    levitate stably on a rigid guideway (``stability.coupled_poles``, no bridge mode):
+    unstable gains are refused before any job; the coupled check with the bridge modes
+    follows in the run."""
     out, seen = [], set()
     for name in variants:
         s = variant_sections(config, variants, name)
@@ -131,7 +132,7 @@ def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list
         except ValueError as e:
             out.append(f"config key '{where}': {e}")
             continue
-        p = poles(state_matrix(train, ctrl))
+        p = coupled_poles(train, ctrl)
         if not p.stable:
             out.append(
                 f"config key '{where}': the train levitates unstably on a rigid guideway with "
