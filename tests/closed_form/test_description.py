@@ -86,3 +86,30 @@ def test_config_bearings_make_a_continuous_bridge(config):
     assert 3.0 < two / one < 4.0  # Euler: 4; shear and diaphragms make the short spans softer
     off = bridge | {"supports": bridge["supports"] | {"x": [0, 12.3, 25]}}
     assert [p[1] for p in geometry_problems(off, config["track"], "B")] == ["supports.x"]
+
+
+def test_rail_beds_beyond_the_girder_stand_on_shared_rigid_ground():
+    """A rail that runs on past the girder's ends (a continuous rail): its beds there go to
+    ground nodes, one per x shared by every rail, fixed in all DOFs; the beds over the girder
+    go to the girder node at that x, the first and the last girder node included."""
+    span = 10.0
+    x_g = np.linspace(0, span, 51)
+    x_r = np.linspace(-2.0, span + 2.0, 71)
+    beds = np.arange(-2.0, span + 2.0 + 1e-9, 1.0)
+    rail = Section(E=2.1e11, G=8e10, A=0.01, Iy=1e-5, Iz=1e-5, J=1e-5, As_y=1e6, As_z=1e6,
+                   mass=100.0, rotary_y=0.0, rotary_z=0.0, polar=1e-3)  # fmt: skip
+    lines = [Line("girder", x_g, y, 0.0, EULER) for y in (-1.0, 1.0)]
+    lines += [Line("rail", x_r, y, 0.5, rail) for y in (-1.0, 1.0)]
+    supports = [Support(k, x, ("uy", "uz", "rx")) for k in (0, 1) for x in (0.0, span)]
+    m = mesh(Structure(lines, supports, beds=[Beds(k, k, beds, 2e7) for k in (0, 1)]))
+    ground = m.node_sets["ground"]
+    assert np.allclose(m.nodes[ground, 0], [-2.0, -1.0, span + 1.0, span + 2.0])
+    assert m.fixed[ground].all()
+    lower = m.springs[:, 1].reshape(2, -1)  # per rail, in bed order
+    assert np.array_equal(lower[0, [0, 1, -2, -1]], ground)
+    assert np.array_equal(lower[1, [0, 1, -2, -1]], ground)  # shared by both rails
+    for k in (0, 1):
+        girder = m.node_sets[f"girder_{k}"]
+        assert lower[k, 2] == girder[0] and lower[k, -3] == girder[-1]  # beds at 0 and span
+    upper = m.nodes[m.springs[:, 0], 0]
+    assert np.allclose(upper.reshape(2, -1), beds)
