@@ -15,7 +15,7 @@ import scipy.linalg as sla
 from beams import line_mesh, section
 from maglev_bridge.structure.assembly import Mesh, assemble, expand, free_dofs, reduce
 from maglev_bridge.structure.shapes import line_integral, line_shape, shape_table
-from maglev_bridge.structure.track import modal_track
+from maglev_bridge.structure.track import modal_track, table_lookup
 
 MAGNET = 0.8  # m, the default l_s
 SPACING = 1.2  # m, rail-bed spacing s
@@ -120,6 +120,25 @@ def test_point_table_is_the_shape_at_the_centre(rail_track, config):
     assert np.all(np.abs(track.shapes_at(x) - exact).max(axis=0) / scale < 1e-4)
     off = np.array([x0 - 0.02, x0 - 0.5, x1 + 0.02, x1 + 3.0])
     assert np.all(track.shapes_at(off) == 0.0)
+
+
+@pytest.mark.parametrize("step", [0.01, 0.25])
+def test_table_lookup_at_and_beyond_its_ends(step):
+    """Row and weight are floor and fraction of (x - x_first) / step inside the table; below
+    it row 0 with weight 0, at its last row and beyond it row n - 2 with weight 1 (both read
+    the zero end rows), and x exactly on a row reads that row with weight 0."""
+    x_first, n = -1.0, 41
+    last = x_first + (n - 1) * step
+    below = [x_first - 5.0, x_first - 1e-9]
+    x = np.array([*below, x_first, x_first + 0.3 * step, x_first + 7 * step, last - 0.5 * step])
+    x = np.append(x, [last, last + 1e-9, last + 9.0])
+    k, w = table_lookup(x, x_first, step, n)
+    pos = (x - x_first) / step
+    inside = (pos >= 0) & (pos < n - 1)
+    assert np.array_equal(k[inside], np.floor(pos[inside]).astype(int))
+    assert np.array_equal(w[inside], pos[inside] - np.floor(pos[inside]))
+    assert list(k[~inside]) == [0, 0, n - 2, n - 2, n - 2] and list(w[~inside]) == [0, 0, 1, 1, 1]
+    assert k[2] == 0 and w[2] == 0.0 and k[4] == 7
 
 
 def test_unknown_load_model_is_refused(rail_track):

@@ -7,6 +7,11 @@ Newmark predictors of modes and train and the free part of the observer step, th
 iteration of the magnet forces f_{n+1} (everything else is linear in them) through the gap,
 the observer, the current law (eq. 3) and the magnet law (eq. 6), until
 max |f^(k+1) - f^(k)| < tol; then the states are corrected from the converged forces.
+
+Speed: ``advance`` unpacks the named tuples once per chunk and the helpers take only the
+arrays they use, packed in few 2-D buffers (``free``, ``w``): numba counts a reference for
+every array handed to a helper at every call, and those atomic counts were a third of the
+step. The per-iteration sums run in one function body for the same reason.
 """
 
 from __future__ import annotations
@@ -16,28 +21,42 @@ from numba import njit
 
 from ..vehicle.control import coil_current, observer_free, observer_update
 from ..vehicle.magnet import magnet_force
-from .newmark import correct, predict
+from .newmark import correct_into, predict_into
+from .record import flush, row_buffers
 from .state import GAP_OUT_OF_RANGE, NO_CONVERGENCE, OK
+
+# rows of the step's buffers: ``free_q`` (modes), ``free_u`` (modules), ``w`` (force points)
+PRED, PRED_RATE, FREE_ACC, FREE_DISP = 0, 1, 2, 3
+GAP, ACC, INTEGRAL, CURRENT, FORCE = 0, 1, 2, 3, 4
 
 
 @njit(cache=True, inline="always")
-def magnet_shapes(chunk, r, table, P, PT, on):
+def magnet_shapes(active, rows, weights, r, table, P, PT, on):
     """Rows of ``P`` at the active force points of step row ``r``, and the same shapes as the
     first columns of ``PT`` (modes x active points, so that the modal sums at the magnets run
     along contiguous memory); the points' indices go to ``on``. Returns their number."""
-    active, rows, weights = chunk.active[r], chunk.rows[r], chunk.weights[r]
     n_on = 0
     for j in range(P.shape[0]):
-        if not active[j]:  # off the structure: a zero row, skipped in every sum
+        if not active[r, j]:  # off the structure: a zero row, skipped in every sum
             continue
         on[n_on] = j
         n_on += 1
-        k, w = rows[j], weights[j]
+        k, w = rows[r, j], weights[r, j]
         for m in range(P.shape[1]):
             value = table[k, m] * (1.0 - w) + table[k + 1, m] * w
             P[j, m] = value
             PT[m, n_on - 1] = value
     return n_on
+
+
+@njit(cache=True, inline="always")
+def generalised_load(P, on, n_on, force, out):
+    """out = P^T f over the active force points (the modal load per unit mass)."""
+    out[:] = 0.0
+    for i in range(n_on):
+        j = on[i]
+        for m in range(P.shape[1]):
+            out[m] += P[j, m] * force[j]
 
 
 @njit(cache=True, inline="always")
@@ -55,186 +74,207 @@ def line_displacement(PT, on, n_on, q, w_on, out):
         out[on[i]] = w_on[i]
 
 
-@njit(cache=True, inline="always")
-def free_motion(model, s):
-    """The force-free part of the step: Newmark predictors, accelerations and displacements
-    without the new forces, for modes and train, and the free observer step."""
-    dt, beta, gamma = model.dt, model.beta, model.gamma
-    bdt2 = beta * dt**2
-    qp, qdp = predict(s.q, s.qd, s.qdd, dt, beta, gamma)
-    if model.proportional:
-        qdd_free = -model.inv_q_diag * (model.damping_q_diag * qdp + model.stiffness_q * qp)
-    else:
-        qdd_free = -(model.inv_q @ (model.damping_q @ qdp + model.stiffness_q * qp))
-    up, udp = predict(s.u, s.ud, s.udd, dt, beta, gamma)
-    udd_free = -(udp @ model.damping_v.T + up @ model.stiffness_v.T) @ model.inv_v.T
-    obs_c, obs_v = observer_free(
-        model.P_obs, model.Q_obs, s.observer[0], s.observer[1], s.gap, s.acc
-    )
-    return (
-        qp,
-        qdp,
-        qdd_free,
-        qp + bdt2 * qdd_free,
-        up,
-        udp,
-        udd_free,
-        up + bdt2 * udd_free,
-        obs_c,
-        obs_v,
-    )
-
-
-@njit(cache=True, inline="always")
-def generalised_load(P, on, n_on, force, out):
-    """out = P^T f over the active force points (the modal load per unit mass)."""
-    out[:] = 0.0
-    for i in range(n_on):
-        j = on[i]
-        for m in range(P.shape[1]):
-            out[m] += P[j, m] * force[j]
-
-
-@njit(cache=True, inline="always")
-def module_force_acc(model, guess, acc_f):
-    """Accelerations of every module (body, frame heave, pitch) from the force changes."""
-    f0, force_to_acc = model.f0, model.force_to_acc
-    for mod in range(acc_f.shape[0]):
+@njit(cache=True, fastmath={"contract"})
+def module_free_acc(C, K, inv_v, u, ud, out):
+    """out = -(inv_v (C ud + K u)) per module (rows of ``u``), each product summed in index
+    order with fused multiply-adds: the very rounding of the BLAS products this replaces
+    (numba calls BLAS for ``@``), without a BLAS call and two temporaries per step."""
+    rhs = np.empty(3)
+    for mod in range(u.shape[0]):
         for d in range(3):
-            acc_d = 0.0
-            for p in range(4):
-                acc_d += (guess[4 * mod + p] - f0) * force_to_acc[p, d]
-            acc_f[mod, d] = acc_d
+            damping, stiffness = 0.0, 0.0
+            for k in range(3):
+                damping += ud[mod, k] * C[d, k]
+            for k in range(3):
+                stiffness += u[mod, k] * K[d, k]
+            rhs[d] = damping + stiffness
+        for d in range(3):
+            acc = 0.0
+            for k in range(3):
+                acc += rhs[k] * inv_v[d, k]
+            out[mod, d] = -acc
+
+
+@njit(cache=True, inline="always")
+def free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, free_q, free_u):
+    """The force-free part of the step into ``free_q`` / ``free_u`` (rows ``PRED`` ..
+    ``FREE_DISP``): Newmark predictors, accelerations and displacements without the new
+    forces, for modes and modules. ``lin``: the modal matrices (``linear_parts``), ``vehicle``:
+    a module's damping, stiffness and effective-mass inverse."""
+    dt, beta, gamma = newmark
+    inv_d, damping_d, stiffness, inv_q, damping_q = lin
+    bdt2 = beta * dt**2
+    qp, qdp, qdd_free = free_q[PRED], free_q[PRED_RATE], free_q[FREE_ACC]
+    predict_into(q, qd, qdd, dt, beta, gamma, qp, qdp)
+    if proportional:
+        for m in range(len(qp)):
+            qdd_free[m] = -inv_d[m] * (damping_d[m] * qdp[m] + stiffness[m] * qp[m])
+    else:
+        qdd_free[:] = -(inv_q @ (damping_q @ qdp + stiffness * qp))
+    for m in range(len(qp)):
+        free_q[FREE_DISP, m] = qp[m] + bdt2 * qdd_free[m]
+    up, udp, udd_free = free_u[PRED], free_u[PRED_RATE], free_u[FREE_ACC]
+    predict_into(u, ud, udd, dt, beta, gamma, up, udp)
+    module_free_acc(vehicle[0], vehicle[1], vehicle[2], up, udp, udd_free)
+    for mod in range(up.shape[0]):
+        for d in range(3):
+            free_u[FREE_DISP, mod, d] = up[mod, d] + bdt2 * udd_free[mod, d]
 
 
 @njit(cache=True, inline="always")
 def point_constants(model):
     """The scalars of the force-point law packed in one array for the innermost loop (numba
     reads a flat array there faster than the fields of ``Model``): beta dt^2, dt / 2, the gains
-    i0, kp, kv, ka, ki, k_m, c0, the observer's Q row of v_hat, the four point offsets."""
-    out = np.empty(15)
+    i0, kp, kv, ka, ki, k_m, c0, the observer's Q row of v_hat, the four point offsets, f0."""
+    out = np.empty(16)
     out[0], out[1] = model.beta * model.dt**2, 0.5 * model.dt
     out[2:9] = model.gains
     out[9:11] = model.Q_obs[1]
     out[11:15] = model.offsets
+    out[15] = model.f0
     return out
 
 
 @njit(cache=True, inline="always")
-def evaluate(c, line, udd_free, uz_free, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
+def evaluate(c, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
     """One fixed-point evaluation: gaps from the line displacement at the points (``line``,
-    from the trial modal displacements) and the module motions, then per force point the
-    observer, the current (eq. 3) and the force (eq. 6); fills w = (gap, acc, integral,
-    current, force). Returns max |df|. ``c``: ``point_constants``."""
-    gap, acc, integral, current, force = w[0], w[1], w[2], w[3], w[4]
+    from the trial modal displacements) and the module motions (free part plus ``acc_f``, the
+    accelerations of the trial forces), then per force point the observer, the current
+    (eq. 3) and the force (eq. 6); fills the rows of ``w``. Returns max |df|."""
     bdt2, half_dt, i0, kp, kv, ka, ki, km, c0 = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]
-    q_obs = c[9:11]
-    xo = c[11:15]
+    q_obs = (c[9], c[10])
     err = 0.0
     for j in range(len(guess)):
         mod, p = j // 4, j % 4
-        wr = line[j]
-        am_f = acc_f[mod, 1] + acc_f[mod, 2] * xo[p]
-        am = udd_free[mod, 1] + udd_free[mod, 2] * xo[p] + am_f
-        zm = uz_free[mod, 1] + uz_free[mod, 2] * xo[p] + bdt2 * am_f
-        gap[j] = c0 + wr + irr_n[j] - zm
-        acc[j] = -am
-        v_hat = observer_update(q_obs, obs_v[j], gap[j], acc[j])
-        integral[j] = integral_old[j] + half_dt * (gap_old[j] - c0 + gap[j] - c0)
-        current[j] = coil_current(gap[j], v_hat, acc[j], integral[j], i0, kp, kv, ka, ki, c0)
-        force[j] = magnet_force(current[j], gap[j], km)
-        err = max(err, abs(force[j] - guess[j]))
+        xo = c[11 + p]
+        am_f = acc_f[mod, 1] + acc_f[mod, 2] * xo
+        am = free_u[FREE_ACC, mod, 1] + free_u[FREE_ACC, mod, 2] * xo + am_f
+        zm = free_u[FREE_DISP, mod, 1] + free_u[FREE_DISP, mod, 2] * xo + bdt2 * am_f
+        gap = c0 + line[j] + irr_n[j] - zm
+        w[GAP, j], w[ACC, j] = gap, -am
+        v_hat = observer_update(q_obs, obs_v[j], gap, -am)
+        integral = integral_old[j] + half_dt * (gap_old[j] - c0 + gap - c0)
+        current = coil_current(gap, v_hat, -am, integral, i0, kp, kv, ka, ki, c0)
+        w[INTEGRAL, j], w[CURRENT, j] = integral, current
+        w[FORCE, j] = magnet_force(current, gap, km)
+        err = max(err, abs(w[FORCE, j] - guess[j]))
     return err
 
 
 @njit(cache=True, inline="always")
-def iterate_forces(model, s, chunk, r, P, PT, on, n_on, free, guess, Pf, acc_f, w, work, consts):
-    """Fixed-point iteration of the step's forces from the extrapolated ``guess`` (converged
-    forces left in ``guess``, their modal load in ``Pf``, the trial modal displacements in
-    ``work[0]``). Returns (status, iterations, err)."""
-    q_new, w_on, line = work
-    bdt2 = consts[0]
-    q_free = free[3]
-    irr_n = chunk.profile[r if chunk.profile.shape[0] > 1 else 0]
-    inv_d, inv_q, proportional, tol = model.inv_q_diag, model.inv_q, model.proportional, model.tol
+def iterate_forces(lin, limits, force_to_acc, P, PT, on, n_on, free_q, free_u, obs, irr, s, bufs):
+    """Fixed-point iteration of the step's forces from the extrapolated guess in ``bufs``
+    (guess, Pf, q_new, w_on, line, acc_f, w, consts): each round the modal load P^T f, the
+    trial modal displacements, the module accelerations and the line displacement at the
+    active points, then ``evaluate``. The converged forces are left in
+    the guess, their modal load in Pf. Returns (status, iterations, err)."""
+    guess, Pf, q_new, w_on, line, acc_f, w, c = bufs
+    s_gap, s_int = s
+    bdt2, f0, inv_d, inv_q = c[0], c[15], lin[0], lin[3]
+    proportional, tol, max_iterations = limits
     err = 0.0
-    for it in range(1, model.max_iterations + 1):
+    for it in range(1, max_iterations + 1):
         generalised_load(P, on, n_on, guess, Pf)
         if proportional:
             for m in range(len(q_new)):
-                q_new[m] = q_free[m] - bdt2 * inv_d[m] * Pf[m]
+                q_new[m] = free_q[FREE_DISP, m] - bdt2 * inv_d[m] * Pf[m]
         else:
-            q_new[:] = q_free - bdt2 * (inv_q @ Pf)
-        module_force_acc(model, guess, acc_f)
+            q_new[:] = free_q[FREE_DISP] - bdt2 * (inv_q @ Pf)
+        for mod in range(acc_f.shape[0]):
+            for d in range(3):
+                acc_d = 0.0
+                for p in range(4):
+                    acc_d += (guess[4 * mod + p] - f0) * force_to_acc[p, d]
+                acc_f[mod, d] = acc_d
         line_displacement(PT, on, n_on, q_new, w_on, line)
-        err = evaluate(
-            consts, line, free[6], free[7], free[9], irr_n, s.gap, s.integral, acc_f, guess, w
-        )
+        err = evaluate(c, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
         if err < tol:
             return OK, it, err
-        guess[:] = w[4]
-    return NO_CONVERGENCE, model.max_iterations, err
+        guess[:] = w[FORCE]
+    return NO_CONVERGENCE, max_iterations, err
 
 
 @njit(cache=True, inline="always")
-def accept(model, s, free, guess, Pf, acc_f, w):
-    """Advance the state to the converged forces ``guess`` (their modal load ``Pf``)."""
-    qp, qdp, qdd_free, _, up, udp, udd_free, _, obs_c, obs_v = free
-    dt, beta, gamma = model.dt, model.beta, model.gamma
-    s.force_prev[:] = s.force
-    s.force[:] = guess
-    if model.proportional:
-        s.qdd[:] = qdd_free - model.inv_q_diag * Pf
+def accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs_free, guess, Pf, acc_f, w):
+    """Advance the state ``s`` (its arrays, in ``State`` order) to the converged forces
+    ``guess`` (their modal load ``Pf``) and the last evaluation ``w``."""
+    q, qd, qdd, u, ud, udd, force, force_prev, gap, acc, observer, integral = s
+    dt, beta, gamma = newmark
+    force_prev[:] = force
+    force[:] = guess
+    inv_d, inv_q = lin[0], lin[3]
+    if proportional:
+        for m in range(len(Pf)):
+            qdd[m] = free_q[FREE_ACC, m] - inv_d[m] * Pf[m]
     else:
-        s.qdd[:] = qdd_free - model.inv_q @ Pf
-    s.q[:], s.qd[:] = correct(qp, qdp, s.qdd, dt, beta, gamma)
-    s.udd[:] = udd_free + acc_f
-    s.u[:], s.ud[:] = correct(up, udp, s.udd, dt, beta, gamma)
-    gap, acc, integral = w[0], w[1], w[2]
-    s.observer[0] = observer_update(model.Q_obs[0], obs_c, gap, acc)
-    s.observer[1] = observer_update(model.Q_obs[1], obs_v, gap, acc)
-    s.gap[:], s.acc[:], s.integral[:] = gap, acc, integral
-
-
-@njit(cache=True, inline="always")
-def store(h, n, s, current, iterations):
-    """Column n of the histories."""
-    h.q[:, n], h.qdd[:, n] = s.q, s.qdd
-    h.force[:, n], h.gap[:, n], h.current[:, n] = s.force, s.gap, current
-    h.body_acc[:, n], h.frame_acc[:, n] = s.udd[:, 0], s.udd[:, 1]
-    h.iterations[n] = iterations
+        qdd[:] = free_q[FREE_ACC] - inv_q @ Pf
+    correct_into(free_q[PRED], free_q[PRED_RATE], qdd, dt, beta, gamma, q, qd)
+    for mod in range(acc_f.shape[0]):
+        for d in range(3):
+            udd[mod, d] = free_u[FREE_ACC, mod, d] + acc_f[mod, d]
+    correct_into(free_u[PRED], free_u[PRED_RATE], udd, dt, beta, gamma, u, ud)
+    q_c, q_v = Q_obs[0], Q_obs[1]
+    for j in range(len(gap)):
+        gap[j], acc[j], integral[j] = w[GAP, j], w[ACC, j], w[INTEGRAL, j]
+        observer[0, j] = observer_update(q_c, obs_free[0, j], gap[j], acc[j])
+        observer[1, j] = observer_update(q_v, obs_free[1, j], gap[j], acc[j])
 
 
 @njit(cache=True)
 def advance(n0, n1, chunk, model, s, h):
     """Steps n0..n1-1 in place on the state ``s`` and histories ``h``.
     Returns (status, step, max |df|): ``OK``, ``NO_CONVERGENCE`` or ``GAP_OUT_OF_RANGE``."""
-    n_pts, n_q = len(s.force), len(s.q)
-    P = np.empty((n_pts, n_q))
-    PT = np.empty((n_q, n_pts))
-    Pf = np.empty(n_q)
-    on = np.empty(n_pts, dtype=np.int64)
-    guess = np.empty(n_pts)
-    acc_f = np.empty((n_pts // 4, 3))
-    work = (np.empty(n_q), np.empty(n_pts), np.empty(n_pts))  # q_new, w_on, line
-    force, force_prev, table, stride = s.force, s.force_prev, model.table, model.stride
-    # gap, acc, integral, current, force of the last evaluation
-    w = (np.empty(n_pts), np.empty(n_pts), np.empty(n_pts), np.empty(n_pts), np.empty(n_pts))
-    consts = point_constants(model)
+    q, qd, qdd, u, ud, udd, force, force_prev, gap, acc, observer, integral = s
+    active, rows, weights, profile = chunk.active, chunk.rows, chunk.weights, chunk.profile
+    n_pts, n_q, n_mod, table, stride = len(force), len(q), len(u), model.table, model.stride
+    P, PT, on = np.empty((n_pts, n_q)), np.empty((n_q, n_pts)), np.empty(n_pts, dtype=np.int64)
+    free_q, free_u, obs = np.empty((4, n_q)), np.empty((4, n_mod, 3)), np.empty((2, n_pts))
+    guess, Pf, w, acc_f = np.empty(n_pts), np.empty(n_q), np.empty((5, n_pts)), np.empty((n_mod, 3))
+    bufs = (guess, Pf, np.empty(n_q), np.empty(n_pts), np.empty(n_pts), acc_f, w)
+    bufs = bufs + (point_constants(model),)
+    newmark, proportional = (model.dt, model.beta, model.gamma), model.proportional
+    lin = (model.inv_q_diag, model.damping_q_diag, model.stiffness_q, model.inv_q, model.damping_q)
+    vehicle, limits = (
+        (model.damping_v, model.stiffness_v, model.inv_v),
+        (proportional, model.tol, model.max_iterations),
+    )
+    P_obs, Q_obs, force_to_acc = model.P_obs, model.Q_obs, model.force_to_acc
+    first = (n0 + stride - 1) // stride  # the first history column of this chunk
+    out = row_buffers((n1 - 1) // stride + 1 - first, n_q, n_pts, n_mod)
     for n in range(n0, n1):
         r = n - n0
-        n_on = magnet_shapes(chunk, r, table, P, PT, on)
-        free = free_motion(model, s)
+        n_on = magnet_shapes(active, rows, weights, r, table, P, PT, on)
+        free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, free_q, free_u)
         for j in range(n_pts):
+            obs[0, j], obs[1, j] = observer_free(
+                P_obs, Q_obs, observer[0, j], observer[1, j], gap[j], acc[j]
+            )
             guess[j] = 2.0 * force[j] - force_prev[j]  # linear extrapolation
+        irr_n = profile[r if profile.shape[0] > 1 else 0]
         status, it, err = iterate_forces(
-            model, s, chunk, r, P, PT, on, n_on, free, guess, Pf, acc_f, w, work, consts
+            lin,
+            limits,
+            force_to_acc,
+            P,
+            PT,
+            on,
+            n_on,
+            free_q,
+            free_u,
+            obs[1],
+            irr_n,
+            (gap, integral),
+            bufs,
         )
+        if status == OK and not (w[GAP].min() >= model.gap_lo and w[GAP].max() <= model.gap_hi):
+            status = GAP_OUT_OF_RANGE
         if status != OK:
+            flush(h, out, first, (n - 1) // stride + 1 - first)
             return status, n, err
-        if not (w[0].min() >= model.gap_lo and w[0].max() <= model.gap_hi):
-            return GAP_OUT_OF_RANGE, n, err
-        accept(model, s, free, guess, Pf, acc_f, w)
+        accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs, guess, Pf, acc_f, w)
         if n % stride == 0:
-            store(h, n // stride, s, w[3], it)
+            k = n // stride - first
+            out[0][k], out[1][k], out[2][k], out[3][k] = q, qdd, force, gap
+            out[4][k], out[5][k], out[6][k], out[7][k] = w[CURRENT], udd[:, 0], udd[:, 1], it
+    flush(h, out, first, len(out[7]))
     return OK, n1, 0.0

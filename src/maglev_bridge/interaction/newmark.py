@@ -22,20 +22,51 @@ import numpy as np
 from numba import njit
 
 
+@njit(cache=True, inline="always")
+def predict_into(u, v, a, dt: float, beta: float, gamma: float, u_pred, v_pred) -> None:
+    """Displacement and velocity at t_{n+1} without the a_{n+1} terms, written into ``u_pred``
+    and ``v_pred`` (C-contiguous arrays of one shape; what the coupled loop calls)."""
+    cu, cv = (0.5 - beta) * dt**2, (1.0 - gamma) * dt
+    u, v, a = u.reshape(-1), v.reshape(-1), a.reshape(-1)
+    up, vp = u_pred.reshape(-1), v_pred.reshape(-1)
+    for i in range(len(up)):
+        up[i] = u[i] + dt * v[i] + cu * a[i]
+        vp[i] = v[i] + cv * a[i]
+
+
+@njit(cache=True, inline="always")
+def correct_into(u_pred, v_pred, a, dt: float, beta: float, gamma: float, u, v) -> None:
+    """Displacement and velocity at t_{n+1} from the solved acceleration a_{n+1}, written into
+    ``u`` and ``v`` (C-contiguous arrays of one shape)."""
+    cu, cv = beta * dt**2, gamma * dt
+    up, vp, a = u_pred.reshape(-1), v_pred.reshape(-1), a.reshape(-1)
+    u, v = u.reshape(-1), v.reshape(-1)
+    for i in range(len(u)):
+        u[i] = up[i] + cu * a[i]
+        v[i] = vp[i] + cv * a[i]
+
+
 @njit(cache=True)
 def predict(
     u: np.ndarray, v: np.ndarray, a: np.ndarray, dt: float, beta: float, gamma: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Displacement and velocity at t_{n+1} without the a_{n+1} terms."""
-    return u + dt * v + (0.5 - beta) * dt**2 * a, v + (1.0 - gamma) * dt * a
+    """Displacement and velocity at t_{n+1} without the a_{n+1} terms (``predict_into``)."""
+    u, v, a = np.ascontiguousarray(u), np.ascontiguousarray(v), np.ascontiguousarray(a)
+    u_pred, v_pred = np.empty_like(u), np.empty_like(u)
+    predict_into(u, v, a, dt, beta, gamma, u_pred, v_pred)
+    return u_pred, v_pred
 
 
 @njit(cache=True)
 def correct(
     u_pred: np.ndarray, v_pred: np.ndarray, a: np.ndarray, dt: float, beta: float, gamma: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Displacement and velocity at t_{n+1} from the solved acceleration a_{n+1}."""
-    return u_pred + beta * dt**2 * a, v_pred + gamma * dt * a
+    """Displacement and velocity at t_{n+1} from the solved acceleration (``correct_into``)."""
+    u_pred, v_pred = np.ascontiguousarray(u_pred), np.ascontiguousarray(v_pred)
+    a = np.ascontiguousarray(a)
+    u, v = np.empty_like(u_pred), np.empty_like(u_pred)
+    correct_into(u_pred, v_pred, a, dt, beta, gamma, u, v)
+    return u, v
 
 
 @dataclass(frozen=True)

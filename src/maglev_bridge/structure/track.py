@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numba import njit
 
 from .shapes import line_shape, loaded_line, shape_table
 
@@ -49,14 +50,28 @@ class ModalTrack:
         return self.table[k] * (1 - w)[..., None] + self.table[k + 1] * w[..., None]
 
     def lookup(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Table row below x and the linear weight of the next row; outside reads zero rows."""
-        pos = (np.asarray(x) - self.x_first) / self.step
-        k = np.floor(pos).astype(np.int64)
-        w = pos - k
-        below, above = k < 0, k >= len(self.table) - 1
-        k = np.where(below, 0, np.where(above, len(self.table) - 2, k))
-        w = np.where(below, 0.0, np.where(above, 1.0, w))
-        return k, w
+        """Table row below x and the linear weight of the next row (``table_lookup``)."""
+        x = np.asarray(x, dtype=float)
+        k, w = table_lookup(x.reshape(-1), self.x_first, self.step, len(self.table))
+        return k.reshape(x.shape), w.reshape(x.shape)
+
+
+@njit(cache=True)
+def table_lookup(x: np.ndarray, x_first: float, step: float, n_rows: int):
+    """(k, w): the row of a table of ``n_rows`` rows from ``x_first`` every ``step`` below each
+    x, and the linear weight of row k + 1. Below the table: row 0, weight 0; at or beyond its
+    last row: row n_rows - 2, weight 1 (the tables end in zero rows, so outside reads zero)."""
+    k, w = np.empty(len(x), dtype=np.int64), np.empty(len(x))
+    for i in range(len(x)):
+        pos = (x[i] - x_first) / step
+        row = np.int64(np.floor(pos))
+        if row < 0:
+            k[i], w[i] = 0, 0.0
+        elif row >= n_rows - 1:
+            k[i], w[i] = n_rows - 2, 1.0
+        else:
+            k[i], w[i] = row, pos - row
+    return k, w
 
 
 def fastener_damping_matrix(
