@@ -4,7 +4,13 @@ conservation when undamped, second-order convergence."""
 import numpy as np
 import pytest
 
-from maglev_bridge.interaction.newmark import Newmark, integrate
+from maglev_bridge.interaction.newmark import (
+    Newmark,
+    correct_into,
+    free_acceleration_into,
+    integrate,
+    predict_into,
+)
 
 M, K = 2.0, 800.0  # kg, N/m: omega = 20 rad/s
 OMEGA = np.sqrt(K / M)
@@ -67,3 +73,29 @@ def test_second_order_convergence():
         errors.append(np.abs(u[0] - harmonic_response(t, 0.02, F0, W)).max())
     slope = np.polyfit(np.log(dts), np.log(errors), 1)[0]
     assert slope == pytest.approx(2.0, abs=0.15)
+
+
+def test_in_place_steps_are_the_solve_they_replace():
+    """What the coupled loop calls: ``predict_into`` / ``correct_into`` give ``Newmark``'s
+    predict / correct bit for bit (1-D modal and batched 3-DOF arrays); the force-free batched
+    solve ``free_acceleration_into`` gives the BLAS products it replaced in the loop,
+    -(v C^T + u K^T) inv^T, bit for bit (same products, same order, fused as BLAS fuses them),
+    and ``Newmark.solve(0, ...)`` row by row to rounding."""
+    rng = np.random.default_rng(3)
+    M, C, K = np.diag([2.0, 1.0, 0.5]), rng.random((3, 3)), rng.random((3, 3)) + 3 * np.eye(3)
+    scheme = Newmark(M, C, K, dt=1e-3)
+    for shape in [(66,), (15, 3)]:
+        u, v, a = (rng.standard_normal(shape) for _ in range(3))
+        up, vp = np.empty(shape), np.empty(shape)
+        predict_into(u, v, a, scheme.dt, scheme.beta, scheme.gamma, up, vp)
+        ref = scheme.predict(u, v, a)
+        assert np.array_equal(up, ref[0]) and np.array_equal(vp, ref[1])
+        correct_into(up, vp, a, scheme.dt, scheme.beta, scheme.gamma, u, v)
+        ref = (ref[0] + scheme.beta * scheme.dt**2 * a, ref[1] + scheme.gamma * scheme.dt * a)
+        assert np.array_equal(u, ref[0]) and np.array_equal(v, ref[1])
+    up, vp = rng.standard_normal((15, 3)), rng.standard_normal((15, 3))
+    out = np.empty((15, 3))
+    free_acceleration_into(C, K, scheme.inverse, up, vp, out)
+    assert np.array_equal(out, -(vp @ C.T + up @ K.T) @ scheme.inverse.T)
+    solved = np.vstack([scheme.solve(np.zeros(3), x, y) for x, y in zip(up, vp, strict=True)])
+    assert np.abs(out - solved).max() <= 4 * np.finfo(float).eps * np.abs(solved).max()

@@ -1,8 +1,16 @@
 # Validation of the config and helpers shared by the rule files.
 import functools
+import os
 import re
 import sys
 from pathlib import Path
+
+# One BLAS thread per job (set before any job imports numpy): Snakemake runs jobs side by side,
+# one per core, and an idle OpenBLAS pool busy-waits on the core another job runs on (two UQ
+# batches side by side: 19.9 s each with the default pool, 11.4 s with one thread). A value the
+# user exported wins.
+for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_threads, "1")
 
 import numpy as np
 

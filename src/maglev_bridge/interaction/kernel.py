@@ -8,10 +8,10 @@ iteration of the magnet forces f_{n+1} (everything else is linear in them) throu
 the observer, the current law (eq. 3) and the magnet law (eq. 6), until
 max |f^(k+1) - f^(k)| < tol; then the states are corrected from the converged forces.
 
-Speed: ``advance`` unpacks the named tuples once per chunk and the helpers take only the
-arrays they use, packed in few 2-D buffers (``free``, ``w``): numba counts a reference for
-every array handed to a helper at every call, and those atomic counts were a third of the
-step. The per-iteration sums run in one function body for the same reason.
+Speed: ``advance`` unpacks the named tuples once per chunk, and the helpers take only the
+arrays they use, packed in few buffers (``free_q``, ``free_u``, ``w``): numba counts a
+reference (an atomic add) for every array handed to a helper at every call, and those counts
+were a third of the step when whole ``Model`` and ``State`` tuples were handed down.
 """
 
 from __future__ import annotations
@@ -21,7 +21,7 @@ from numba import njit
 
 from ..vehicle.control import coil_current, observer_free, observer_update
 from ..vehicle.magnet import magnet_force
-from .newmark import correct_into, predict_into
+from .newmark import correct_into, free_acceleration_into, predict_into
 from .record import flush, row_buffers
 from .state import GAP_OUT_OF_RANGE, NO_CONVERGENCE, OK
 
@@ -74,33 +74,13 @@ def line_displacement(PT, on, n_on, q, w_on, out):
         out[on[i]] = w_on[i]
 
 
-@njit(cache=True, fastmath={"contract"})
-def module_free_acc(C, K, inv_v, u, ud, out):
-    """out = -(inv_v (C ud + K u)) per module (rows of ``u``), each product summed in index
-    order with fused multiply-adds: the very rounding of the BLAS products this replaces
-    (numba calls BLAS for ``@``), without a BLAS call and two temporaries per step."""
-    rhs = np.empty(3)
-    for mod in range(u.shape[0]):
-        for d in range(3):
-            damping, stiffness = 0.0, 0.0
-            for k in range(3):
-                damping += ud[mod, k] * C[d, k]
-            for k in range(3):
-                stiffness += u[mod, k] * K[d, k]
-            rhs[d] = damping + stiffness
-        for d in range(3):
-            acc = 0.0
-            for k in range(3):
-                acc += rhs[k] * inv_v[d, k]
-            out[mod, d] = -acc
-
-
 @njit(cache=True, inline="always")
 def free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, free_q, free_u):
     """The force-free part of the step into ``free_q`` / ``free_u`` (rows ``PRED`` ..
     ``FREE_DISP``): Newmark predictors, accelerations and displacements without the new
-    forces, for modes and modules. ``lin``: the modal matrices (``linear_parts``), ``vehicle``:
-    a module's damping, stiffness and effective-mass inverse."""
+    forces, for modes and modules. ``lin``: the modal effective-mass inverse and damping as
+    diagonals, omega^2, the full inverse and damping; ``vehicle``: a module's damping,
+    stiffness and effective-mass inverse."""
     dt, beta, gamma = newmark
     inv_d, damping_d, stiffness, inv_q, damping_q = lin
     bdt2 = beta * dt**2
@@ -115,7 +95,7 @@ def free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, fre
         free_q[FREE_DISP, m] = qp[m] + bdt2 * qdd_free[m]
     up, udp, udd_free = free_u[PRED], free_u[PRED_RATE], free_u[FREE_ACC]
     predict_into(u, ud, udd, dt, beta, gamma, up, udp)
-    module_free_acc(vehicle[0], vehicle[1], vehicle[2], up, udp, udd_free)
+    free_acceleration_into(vehicle[0], vehicle[1], vehicle[2], up, udp, udd_free)
     for mod in range(up.shape[0]):
         for d in range(3):
             free_u[FREE_DISP, mod, d] = up[mod, d] + bdt2 * udd_free[mod, d]
@@ -162,14 +142,15 @@ def evaluate(c, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess,
 
 
 @njit(cache=True, inline="always")
-def iterate_forces(lin, limits, force_to_acc, P, PT, on, n_on, free_q, free_u, obs, irr, s, bufs):
+def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr, s, bufs):
     """Fixed-point iteration of the step's forces from the extrapolated guess in ``bufs``
     (guess, Pf, q_new, w_on, line, acc_f, w, consts): each round the modal load P^T f, the
     trial modal displacements, the module accelerations and the line displacement at the
-    active points, then ``evaluate``. The converged forces are left in
-    the guess, their modal load in Pf. Returns (status, iterations, err)."""
+    active points, then ``evaluate``. The converged forces are left in the guess, their modal
+    load in Pf. ``shapes``: P, PT and the active points (``magnet_shapes``); ``s``: the state's
+    gap and gap integral. Returns (status, iterations, err)."""
     guess, Pf, q_new, w_on, line, acc_f, w, c = bufs
-    s_gap, s_int = s
+    (P, PT, on), (s_gap, s_int) = shapes, s
     bdt2, f0, inv_d, inv_q = c[0], c[15], lin[0], lin[3]
     proportional, tol, max_iterations = limits
     err = 0.0
@@ -184,7 +165,7 @@ def iterate_forces(lin, limits, force_to_acc, P, PT, on, n_on, free_q, free_u, o
             for d in range(3):
                 acc_d = 0.0
                 for p in range(4):
-                    acc_d += (guess[4 * mod + p] - f0) * force_to_acc[p, d]
+                    acc_d += (guess[4 * mod + p] - f0) * f_to_acc[p, d]
                 acc_f[mod, d] = acc_d
         line_displacement(PT, on, n_on, q_new, w_on, line)
         err = evaluate(c, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
@@ -234,11 +215,10 @@ def advance(n0, n1, chunk, model, s, h):
     bufs = bufs + (point_constants(model),)
     newmark, proportional = (model.dt, model.beta, model.gamma), model.proportional
     lin = (model.inv_q_diag, model.damping_q_diag, model.stiffness_q, model.inv_q, model.damping_q)
-    vehicle, limits = (
-        (model.damping_v, model.stiffness_v, model.inv_v),
-        (proportional, model.tol, model.max_iterations),
-    )
+    vehicle = (model.damping_v, model.stiffness_v, model.inv_v)
+    limits = (proportional, model.tol, model.max_iterations)
     P_obs, Q_obs, force_to_acc = model.P_obs, model.Q_obs, model.force_to_acc
+    shapes, gap_state = (P, PT, on), (gap, integral)  # what the force iteration reads
     first = (n0 + stride - 1) // stride  # the first history column of this chunk
     out = row_buffers((n1 - 1) // stride + 1 - first, n_q, n_pts, n_mod)
     for n in range(n0, n1):
@@ -252,19 +232,7 @@ def advance(n0, n1, chunk, model, s, h):
             guess[j] = 2.0 * force[j] - force_prev[j]  # linear extrapolation
         irr_n = profile[r if profile.shape[0] > 1 else 0]
         status, it, err = iterate_forces(
-            lin,
-            limits,
-            force_to_acc,
-            P,
-            PT,
-            on,
-            n_on,
-            free_q,
-            free_u,
-            obs[1],
-            irr_n,
-            (gap, integral),
-            bufs,
+            lin, limits, force_to_acc, shapes, n_on, free_q, free_u, obs[1], irr_n, gap_state, bufs
         )
         if status == OK and not (w[GAP].min() >= model.gap_lo and w[GAP].max() <= model.gap_hi):
             status = GAP_OUT_OF_RANGE

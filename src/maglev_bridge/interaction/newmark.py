@@ -46,6 +46,28 @@ def correct_into(u_pred, v_pred, a, dt: float, beta: float, gamma: float, u, v) 
         v[i] = vp[i] + cv * a[i]
 
 
+@njit(cache=True, fastmath={"contract"})
+def free_acceleration_into(C, K, inv, u_pred, v_pred, out) -> None:
+    """``solve`` without force for every row of a batch sharing 3x3 blocks:
+    out[r] = -inv (C v_pred[r] + K u_pred[r]). Each product is summed in index order with fused
+    multiply-adds, which is the rounding of the BLAS products ``solve`` makes (numba and numpy
+    call BLAS for ``@``), so the coupled loop gets ``solve``'s numbers without a BLAS call."""
+    rhs = np.empty(3)
+    for r in range(u_pred.shape[0]):
+        for d in range(3):
+            damping, stiffness = 0.0, 0.0
+            for k in range(3):
+                damping += v_pred[r, k] * C[d, k]
+            for k in range(3):
+                stiffness += u_pred[r, k] * K[d, k]
+            rhs[d] = damping + stiffness
+        for d in range(3):
+            acc = 0.0
+            for k in range(3):
+                acc += rhs[k] * inv[d, k]
+            out[r, d] = -acc
+
+
 @njit(cache=True)
 def predict(
     u: np.ndarray, v: np.ndarray, a: np.ndarray, dt: float, beta: float, gamma: float
