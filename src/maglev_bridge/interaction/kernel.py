@@ -8,10 +8,9 @@ iteration of the magnet forces f_{n+1} (everything else is linear in them) throu
 the observer, the current law (eq. 3) and the magnet law (eq. 6), until
 max |f^(k+1) - f^(k)| < tol; then the states are corrected from the converged forces.
 
-Speed: ``advance`` unpacks the named tuples once per chunk, and the helpers take only the
-arrays they use, packed in few buffers (``free_q``, ``free_u``, ``w``): numba counts a
-reference (an atomic add) for every array handed to a helper at every call, and those counts
-were a third of the step when whole ``Model`` and ``State`` tuples were handed down.
+Speed: ``advance`` unpacks the named tuples once per chunk and hands each helper only the
+arrays it uses, in few buffers: numba counts a reference (an atomic add) per array per call,
+a third of the step when whole ``Model`` and ``State`` tuples were handed down.
 """
 
 from __future__ import annotations
@@ -32,9 +31,8 @@ GAP, ACC, INTEGRAL, CURRENT, FORCE = 0, 1, 2, 3, 4
 
 @njit(cache=True, inline="always")
 def magnet_shapes(active, rows, weights, r, table, P, PT, on):
-    """Rows of ``P`` at the active force points of step row ``r``, and the same shapes as the
-    first columns of ``PT`` (modes x active points, so that the modal sums at the magnets run
-    along contiguous memory); the points' indices go to ``on``. Returns their number."""
+    """Rows of ``P`` at the active force points of step row ``r``, the same as the first columns
+    of ``PT`` (modes x points: the modal sums run along memory), their indices in ``on``."""
     n_on = 0
     for j in range(P.shape[0]):
         if not active[r, j]:  # off the structure: a zero row, skipped in every sum
@@ -103,9 +101,9 @@ def free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, fre
 
 @njit(cache=True, inline="always")
 def point_constants(model):
-    """The scalars of the force-point law packed in one array for the innermost loop (numba
-    reads a flat array there faster than the fields of ``Model``): beta dt^2, dt / 2, the gains
-    i0, kp, kv, ka, ki, k_m, c0, the observer's Q row of v_hat, the four point offsets, f0."""
+    """The scalars of the force-point law in one flat array for the innermost loop: beta dt^2,
+    dt / 2, the gains i0, kp, kv, ka, ki, k_m, c0, the observer's Q row of v_hat, the four
+    point offsets, f0."""
     out = np.empty(16)
     out[0], out[1] = model.beta * model.dt**2, 0.5 * model.dt
     out[2:9] = model.gains
@@ -144,12 +142,13 @@ def evaluate(c, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess,
 @njit(cache=True, inline="always")
 def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr, s, bufs):
     """Fixed-point iteration of the step's forces from the extrapolated guess in ``bufs``
-    (guess, Pf, q_new, w_on, line, acc_f, w, consts): each round the modal load P^T f, the
-    trial modal displacements, the module accelerations and the line displacement at the
-    active points, then ``evaluate``. The converged forces are left in the guess, their modal
-    load in Pf. ``shapes``: P, PT and the active points (``magnet_shapes``); ``s``: the state's
-    gap and gap integral. Returns (status, iterations, err)."""
-    guess, Pf, q_new, w_on, line, acc_f, w, c = bufs
+    (guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, consts): each round the modal load
+    Pf = P^T f, the trial modal displacements, the module accelerations and the line
+    displacement at the active points, then ``evaluate``. The converged forces stay in the
+    guess, their Pf (and inv_q Pf in inv_pf when the damping is full) in the buffers.
+    ``shapes``: P, PT and the active points; ``s``: the state's gap and gap integral.
+    Returns (status, iterations, err)."""
+    guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, c = bufs
     (P, PT, on), (s_gap, s_int) = shapes, s
     bdt2, f0, inv_d, inv_q = c[0], c[15], lin[0], lin[3]
     proportional, tol, max_iterations = limits
@@ -160,7 +159,8 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
             for m in range(len(q_new)):
                 q_new[m] = free_q[FREE_DISP, m] - bdt2 * inv_d[m] * Pf[m]
         else:
-            q_new[:] = free_q[FREE_DISP] - bdt2 * (inv_q @ Pf)
+            np.dot(inv_q, Pf, inv_pf)  # kept for ``accept``
+            q_new[:] = free_q[FREE_DISP] - bdt2 * inv_pf
         for mod in range(acc_f.shape[0]):
             for d in range(3):
                 acc_d = 0.0
@@ -178,17 +178,18 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
 @njit(cache=True, inline="always")
 def accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs_free, guess, Pf, acc_f, w):
     """Advance the state ``s`` (its arrays, in ``State`` order) to the converged forces
-    ``guess`` (their modal load ``Pf``) and the last evaluation ``w``."""
+    ``guess`` and the last evaluation ``w``; ``Pf``: their modal load, or inv_q times it when
+    the damping is full (``iterate_forces`` leaves both)."""
     q, qd, qdd, u, ud, udd, force, force_prev, gap, acc, observer, integral = s
     dt, beta, gamma = newmark
     force_prev[:] = force
     force[:] = guess
-    inv_d, inv_q = lin[0], lin[3]
+    inv_d = lin[0]
     if proportional:
         for m in range(len(Pf)):
             qdd[m] = free_q[FREE_ACC, m] - inv_d[m] * Pf[m]
     else:
-        qdd[:] = free_q[FREE_ACC] - inv_q @ Pf
+        qdd[:] = free_q[FREE_ACC] - Pf
     correct_into(free_q[PRED], free_q[PRED_RATE], qdd, dt, beta, gamma, q, qd)
     for mod in range(acc_f.shape[0]):
         for d in range(3):
@@ -211,8 +212,8 @@ def advance(n0, n1, chunk, model, s, h):
     P, PT, on = np.empty((n_pts, n_q)), np.empty((n_q, n_pts)), np.empty(n_pts, dtype=np.int64)
     free_q, free_u, obs = np.empty((4, n_q)), np.empty((4, n_mod, 3)), np.empty((2, n_pts))
     guess, Pf, w, acc_f = np.empty(n_pts), np.empty(n_q), np.empty((5, n_pts)), np.empty((n_mod, 3))
-    bufs = (guess, Pf, np.empty(n_q), np.empty(n_pts), np.empty(n_pts), acc_f, w)
-    bufs = bufs + (point_constants(model),)
+    inv_pf, trial, line = np.empty(n_q), np.empty(n_q), (np.empty(n_pts), np.empty(n_pts))
+    bufs = (guess, Pf, inv_pf, trial, *line, acc_f, w, point_constants(model))
     newmark, proportional = (model.dt, model.beta, model.gamma), model.proportional
     lin = (model.inv_q_diag, model.damping_q_diag, model.stiffness_q, model.inv_q, model.damping_q)
     vehicle = (model.damping_v, model.stiffness_v, model.inv_v)
@@ -239,7 +240,8 @@ def advance(n0, n1, chunk, model, s, h):
         if status != OK:
             flush(h, out, first, (n - 1) // stride + 1 - first)
             return status, n, err
-        accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs, guess, Pf, acc_f, w)
+        load = Pf if proportional else inv_pf
+        accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs, guess, load, acc_f, w)
         if n % stride == 0:
             k = n // stride - first
             out[0][k], out[1][k], out[2][k], out[3][k] = q, qdd, force, gap
