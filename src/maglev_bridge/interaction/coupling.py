@@ -17,12 +17,13 @@ until max |f^(k+1) - f^(k)| < tol * f0. A step that does not converge, a gap out
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import sys
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
-from tqdm import tqdm
 
 from ..structure.track import ModalTrack
 from ..vehicle.control import Controller
@@ -133,6 +134,15 @@ def _failure(status: int, name: str, t: float, err: float, state: State, sim) ->
     )
 
 
+def _progress_bar(total: int, name: str):
+    """A tqdm bar on a terminal (imported only then: 12 ms of a job's start-up), else a stub."""
+    if sys.stderr.isatty():
+        from tqdm import tqdm
+
+        return tqdm(total=total, desc=name, unit="step", leave=False)
+    return contextlib.nullcontext(SimpleNamespace(update=lambda n: None))
+
+
 def simulate(
     track: ModalTrack,
     train: Train,
@@ -169,9 +179,7 @@ def simulate(
     state = rest_state(len(track.omega), train, ctrl)
     h = empty_history(t, nose, len(track.omega), train, ctrl)
     chunk = max(1, n_steps // 40)
-    progress = tqdm(
-        total=n_steps, desc=name, unit="step", disable=not sys.stderr.isatty(), leave=False
-    )
+    progress = _progress_bar(n_steps, name)
     with progress as bar:
         for n0 in range(1, n_steps + 1, chunk):
             n1 = min(n0 + chunk, n_steps + 1)
