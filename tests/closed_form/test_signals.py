@@ -25,6 +25,28 @@ def test_zero_padding_locates_a_transient_peak_between_bins():
     assert signals.band_peak(fp, ap, (0.5, 5))[0] == pytest.approx(1.7, abs=0.03)
 
 
+def test_zoomed_spectrum_is_the_padded_one_up_to_f_max():
+    """``f_max`` keeps the padded spectrum's own lines up to f_max (a line exactly at f_max
+    included) with their values to 1e-12 of the largest (the chirp-z samples the same DTFT);
+    at or beyond Nyquist it is the whole spectrum; below the first line, the mean line only.
+    The same without padding."""
+    t = np.arange(0, 4.0, DT)
+    x = 3.0 + 0.7 * np.sin(2 * np.pi * 12.5 * t) + 0.2 * np.sin(2 * np.pi * 90.3 * t)
+    f, a = signals.amplitude_spectrum(x, DT, resolution=0.01, baseline=0.0)
+    for f_max in (f[1000], f[1000] + 0.3 * (f[1] - f[0]), 95.0, 499.0):
+        fz, az = signals.amplitude_spectrum(x, DT, resolution=0.01, baseline=0.0, f_max=f_max)
+        m = np.searchsorted(f, f_max, side="right")
+        assert np.array_equal(fz, f[:m]) and fz[-1] <= f_max < f[m]
+        assert np.abs(az - a[:m]).max() <= 1e-12 * a.max()
+    whole = signals.amplitude_spectrum(x, DT, resolution=0.01, baseline=0.0, f_max=500.0)
+    assert np.array_equal(whole[0], f) and np.array_equal(whole[1], a)  # Nyquist: the padded FFT
+    dc = signals.amplitude_spectrum(x, DT, resolution=0.01, baseline=0.0, f_max=1e-9)
+    assert dc[0].tolist() == [0.0] and dc[1][0] == pytest.approx(a[0], rel=1e-12)
+    fz, az = signals.amplitude_spectrum(x, DT, f_max=50.0)  # no padding: lines 0.25 Hz apart
+    f, a = signals.amplitude_spectrum(x, DT)
+    assert np.array_equal(fz, f[f <= 50.0]) and np.abs(az - a[: len(fz)]).max() <= 1e-12 * a.max()
+
+
 def test_lowpass_passes_low_and_removes_high_without_phase():
     t = np.arange(0, 4.0, DT)
     low, high = np.sin(2 * np.pi * 5 * t), 0.5 * np.sin(2 * np.pi * 150 * t)

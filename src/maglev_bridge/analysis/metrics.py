@@ -4,7 +4,8 @@ Conventions: deflections and accelerations are mid-span, downward positive; "max
 largest value (deflection) or the largest magnitude (acceleration) over the record; accelerations
 are zero-phase low-passed at 20 and 80 Hz first (``signals.lowpass``). Spectra are single-sided
 amplitudes, zero-padded to ``resolution`` about a baseline: 0 for accelerations, the rated value
-for force and gap (``signals.amplitude_spectrum``). The suspension force and gap of the figures
+for force and gap (``signals.amplitude_spectrum``), up to the highest line a band summary
+reads (top band edge plus the side-band width). The suspension force and gap of the figures
 and fluctuation statistics are those of the leading force point (module 1, magnet 1); the
 statistics over all points are given as well. A "distinct" spectral peak in a band is one whose
 height is at least ``prominence`` times the median level of the neighbouring bands.
@@ -52,6 +53,8 @@ def run_metrics(
     """All scalar metrics of one run; ``cfg`` is the config's ``metrics`` section."""
     dt = float(run["t"][1] - run["t"][0])
     res, width = cfg["spectrum_resolution"], cfg["side_band_width"]
+    bands = [*cfg["acc_bands"].values(), *cfg["force_bands"].values()]
+    f_max = max(b[1] for b in bands) + width  # the highest line a band summary reads
     out: dict[str, Any] = {
         "case": meta["case"],
         "model": meta["model"],
@@ -64,7 +67,7 @@ def run_metrics(
         out[f"{line}_defl_max"] = float(disp.max())
         for fc in cfg["lowpass"]:
             out[f"{line}_acc{fc:g}_max"] = float(np.abs(lowpass(acc, dt, fc)).max())
-        freq, amp = amplitude_spectrum(acc, dt, res, baseline=0.0)
+        freq, amp = amplitude_spectrum(acc, dt, res, baseline=0.0, f_max=f_max)
         out |= {
             f"{line}_acc_{k}": v
             for k, v in spectrum_summary(freq, amp, cfg["acc_bands"], width).items()
@@ -87,7 +90,7 @@ def run_metrics(
         "force_rated": f0,
         "gap_rated": c0,
     }
-    freq, amp = amplitude_spectrum(force[0], dt, res, baseline=f0)
+    freq, amp = amplitude_spectrum(force[0], dt, res, baseline=f0, f_max=f_max)
     out |= {
         f"force_{k}": v for k, v in spectrum_summary(freq, amp, cfg["force_bands"], width).items()
     }

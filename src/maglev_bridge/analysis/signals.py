@@ -9,7 +9,7 @@
   force or gap). With ``resolution`` the record is zero-padded to that line spacing: a response
   that starts and ends at rest (the train arrives from and leaves to a rigid guideway) is zero
   outside the record, so the padded FFT samples its exact (DTFT) spectrum; the resolving power is
-  still 1 / T.
+  still 1 / T. With ``f_max`` only the lines up to it are computed, by a zoom FFT (chirp-z).
 * ``band_peak``: where a spectrum peaks in a band, and how high.
 """
 
@@ -31,20 +31,37 @@ def lowpass(x: np.ndarray, dt: float, cutoff: float, order: int = FILTER_ORDER) 
 
 
 def amplitude_spectrum(
-    x: np.ndarray, dt: float, resolution: float | None = None, baseline: float | None = None
+    x: np.ndarray,
+    dt: float,
+    resolution: float | None = None,
+    baseline: float | None = None,
+    f_max: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Frequencies [Hz] and single-sided amplitude spectrum (units of x) along the last axis;
-    ``resolution`` [Hz] zero-pads to at most that line spacing, ``baseline`` replaces the mean."""
+    ``resolution`` [Hz] zero-pads to at most that line spacing, ``baseline`` replaces the mean.
+    ``f_max`` [Hz] keeps the lines up to it only, computed by a zoom FFT (chirp-z) of the
+    record, which samples the same DTFT at the same lines (to ~1e-13 of the largest) at a
+    fraction of the cost of the padded FFT."""
     x = np.asarray(x, float)
     n = x.shape[-1]
     n_fft = n if resolution is None else max(n, int(2 ** np.ceil(np.log2(1 / (resolution * dt)))))
     base = x.mean(axis=-1, keepdims=True) if baseline is None else baseline
-    X = np.fft.rfft(x - base, n=n_fft, axis=-1)
+    freq = np.fft.rfftfreq(n_fft, dt)
+    if f_max is None or f_max >= freq[-1]:
+        X = np.fft.rfft(x - base, n=n_fft, axis=-1)
+    else:
+        m = int(np.searchsorted(freq, f_max, side="right"))  # lines 0 .. m-1 are <= f_max
+        freq = freq[:m]
+        if m > 1:
+            zoom = signal.ZoomFFT(n, [0.0, freq[-1]], m=m, fs=1.0 / dt, endpoint=True)
+            X = zoom(x - base, axis=-1)
+        else:  # the mean line alone
+            X = np.sum(x - base, axis=-1, keepdims=True)
     amp = 2.0 * np.abs(X) / n
     amp[..., 0] /= 2.0
-    if n_fft % 2 == 0:
+    if freq[-1] == 0.5 / dt:  # the Nyquist line is not doubled either
         amp[..., -1] /= 2.0
-    return np.fft.rfftfreq(n_fft, dt), amp
+    return freq, amp
 
 
 def band_peak(freq: np.ndarray, amp: np.ndarray, band: tuple[float, float]) -> tuple[float, float]:
