@@ -16,6 +16,18 @@ def test_spectrum_amplitude_and_frequency_of_a_sinusoid():
     assert a[0] == pytest.approx(0.0, abs=1e-12)  # mean removed
 
 
+@pytest.mark.parametrize("f_max", [None, 1e9])
+def test_nyquist_line_is_not_doubled(f_max):
+    """The spectrum's last line: a +-0.4 alternation of even length (a sinusoid at Nyquist)
+    reads 0.4 there, and a DC offset reads itself at line 0, with or without an f_max beyond
+    Nyquist (a length whose last rfftfreq line rounds below 1 / (2 dt))."""
+    n, dt = 29170, 1.25e-4
+    x = 2.0 + 0.4 * (-1.0) ** np.arange(n)
+    f, a = signals.amplitude_spectrum(x, dt, baseline=0.0, f_max=f_max)
+    assert len(f) == n // 2 + 1
+    assert a[-1] == pytest.approx(0.4, rel=1e-12) and a[0] == pytest.approx(2.0, rel=1e-12)
+
+
 def test_zero_padding_locates_a_transient_peak_between_bins():
     t = np.arange(0, 3.0, DT)
     x = np.exp(-0.5 * t) * np.sin(2 * np.pi * 1.7 * t)  # starts at rest, decays

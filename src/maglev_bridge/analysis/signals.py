@@ -59,7 +59,7 @@ def amplitude_spectrum(
             X = np.sum(x - base, axis=-1, keepdims=True)
     amp = 2.0 * np.abs(X) / n
     amp[..., 0] /= 2.0
-    if freq[-1] == 0.5 / dt:  # the Nyquist line is not doubled either
+    if n_fft % 2 == 0 and len(freq) == n_fft // 2 + 1:  # the Nyquist line is not doubled either
         amp[..., -1] /= 2.0
     return freq, amp
 
