@@ -21,7 +21,7 @@ from numba import njit
 from ..vehicle.control import coil_current, observer_free, observer_update
 from ..vehicle.magnet import magnet_force
 from .newmark import correct_into, free_acceleration_into, predict_into
-from .record import flush, row_buffers
+from .record import flush, row_buffers, store
 from .state import GAP_OUT_OF_RANGE, NO_CONVERGENCE, OK
 
 # rows of the step's buffers: ``free_q`` (modes), ``free_u`` (modules), ``w`` (force points)
@@ -243,8 +243,6 @@ def advance(n0, n1, chunk, model, s, h):
         load = Pf if proportional else inv_pf
         accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs, guess, load, acc_f, w)
         if n % stride == 0:
-            k = n // stride - first
-            out[0][k], out[1][k], out[2][k], out[3][k] = q, qdd, force, gap
-            out[4][k], out[5][k], out[6][k], out[7][k] = w[CURRENT], udd[:, 0], udd[:, 1], it
+            store(out, n // stride - first, q, qdd, force, gap, w[CURRENT], udd, it)
     flush(h, out, first, len(out[7]))
     return OK, n1, 0.0

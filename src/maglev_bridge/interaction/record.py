@@ -18,6 +18,14 @@ def row_buffers(n_rows, n_q, n_pts, n_mod):
 
 
 @njit(cache=True, inline="always")
+def store(b, k, q, qdd, force, gap, current, udd, iterations):
+    """Row k of the buffers: one stored step (``udd``: the modules' accelerations, whose body
+    and frame-heave columns are kept)."""
+    b[0][k], b[1][k], b[2][k], b[3][k], b[4][k] = q, qdd, force, gap, current
+    b[5][k], b[6][k], b[7][k] = udd[:, 0], udd[:, 1], iterations
+
+
+@njit(cache=True, inline="always")
 def flush(h, b, first, n_rows):
     """History columns first..first+n_rows-1 from the buffers' first ``n_rows`` rows."""
     end = first + n_rows
