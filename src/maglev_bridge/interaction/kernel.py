@@ -176,20 +176,20 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
 
 
 @njit(cache=True, inline="always")
-def accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs_free, guess, Pf, acc_f, w):
+def accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs_free, guess, load, acc_f, w):
     """Advance the state ``s`` (its arrays, in ``State`` order) to the converged forces
-    ``guess`` and the last evaluation ``w``; ``Pf``: their modal load, or inv_q times it when
-    the damping is full (``iterate_forces`` leaves both)."""
+    ``guess`` and the last evaluation ``w``; ``load``: their modal load P^T f, or inv_q P^T f
+    when the damping is full (``iterate_forces`` leaves both)."""
     q, qd, qdd, u, ud, udd, force, force_prev, gap, acc, observer, integral = s
     dt, beta, gamma = newmark
     force_prev[:] = force
     force[:] = guess
     inv_d = lin[0]
     if proportional:
-        for m in range(len(Pf)):
-            qdd[m] = free_q[FREE_ACC, m] - inv_d[m] * Pf[m]
+        for m in range(len(load)):
+            qdd[m] = free_q[FREE_ACC, m] - inv_d[m] * load[m]
     else:
-        qdd[:] = free_q[FREE_ACC] - Pf
+        qdd[:] = free_q[FREE_ACC] - load
     correct_into(free_q[PRED], free_q[PRED_RATE], qdd, dt, beta, gamma, q, qd)
     for mod in range(acc_f.shape[0]):
         for d in range(3):
