@@ -34,3 +34,21 @@ def test_global_modes_of_a_and_b_agree(bases):
     fa = bases["A"]["freq"][bases["A"]["kind"] == "global"][:4]
     fb = bases["B"]["freq"][:4]
     assert fa == pytest.approx(fb, rel=1e-2)
+
+
+def test_basis_does_not_depend_on_damping(config):
+    """Rule `modal` reads neither the Rayleigh damping nor the fastener dashpots (a change of
+    either must not rerun it): the basis of model A is the same array for array without them."""
+    import copy
+
+    from maglev_bridge.structure.bridge import build_mesh
+    from maglev_bridge.structure.modes import extract
+
+    bridge, track = copy.deepcopy(config["bridge"]), copy.deepcopy(config["track"])
+    reference = extract(build_mesh(bridge, track, "A"), 80.0, 0.5)
+    bridge["damping"] = {"zeta": 0.05, "f_pair": [1.0, 200.0]}
+    track["fastener_damping"] = 4.0e4
+    changed = extract(build_mesh(bridge, track, "A"), 80.0, 0.5)
+    assert reference.keys() == changed.keys()
+    for key in reference:
+        assert np.array_equal(reference[key], changed[key], equal_nan=key == "wavelength"), key

@@ -21,6 +21,8 @@ from maglev_bridge.pipeline.cases import identified_name, variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.guards import run_size
+from maglev_bridge.pipeline import provenance as prov
+from snakemake.iocontainers import Wildcards
 from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS, stems as figure_stems
 
 validate_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
@@ -34,22 +36,99 @@ HAS_IDENTIFIED = bool(config.get("identification", {}).get("identified"))
 STYLE = "paper/matplotlibrc"
 
 
-def code(*parts):
-    """Source files a rule's outputs depend on: whole floors ("structure") or single modules
-    ("pipeline/uq"), so that a change to the code that runs reruns the rule."""
-    src = Path(workflow.basedir) / "src" / "maglev_bridge"
-    files = []
-    for part in parts:
-        folder = src / part
-        found = sorted(folder.glob("*.py")) if folder.is_dir() else [src / f"{part}.py"]
-        files += [str(f.relative_to(workflow.basedir)) for f in found]
-    return files
+SRC = Path(workflow.basedir) / "src" / "maglev_bridge"
+SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
 
 
-RUN_CODE = code("structure", "vehicle", "interaction")  # everything a coupled run executes
-FIGURE_CODE = code("report", "analysis/signals")
+def code(script, *extra):
+    """A rule's code input: its adapter ``workflow/scripts/{script}.py``, the other Python
+    files ``extra`` it runs (the paper's notebook), and every ``maglev_bridge`` module they
+    import, directly or not (``provenance.closure``), so a change to the code that runs reruns
+    the rule, and only then."""
+    files = [SCRIPTS / f"{script}.py", *(Path(workflow.basedir) / e for e in extra)]
+    found = {f for path in files for f in prov.closure(path, SRC.parent)}
+    return [str(f.relative_to(workflow.basedir)) for f in (*files, *sorted(found))]
+
+
+def figure_code(name):
+    """Code input of figure ``name``: the figure adapter plus the registry entry's data and
+    plot modules (imported by name when it is drawn) and theirs."""
+    modules = [SRC / "report" / f"{m}.py" for m in FIGURE_SPECS[name].modules()]
+    found = {f for path in modules for f in prov.closure(path, SRC.parent)}
+    rel = [str(f.relative_to(workflow.basedir)) for f in sorted(found | set(modules))]
+    return sorted(set(code("figure")) | set(rel))
+
+
+# ---------------------------------------------------------------- provenance of every job
+PARAMS = {}  # rule name -> its params as declared (values or functions of the wildcards)
+
+
+def _evaluate(value, wildcards):
+    return prov.canonical(value(Wildcards(fromdict=wildcards)) if callable(value) else value)
+
+
+def _param(value):
+    """A declared param in canonical form (keys sorted), so Snakemake's params trigger sees a
+    value set to what it was as unchanged."""
+    if callable(value):
+        return lambda w: prov.canonical(value(w))
+    return prov.canonical(value)
+
+
+def job_params(rule_name, **params):
+    """A rule's params: each in canonical form, plus ``provenance``, the job's fingerprint and
+    the fingerprints its inputs must carry (``maglev_bridge.pipeline.provenance``)."""
+    PARAMS[rule_name] = params
+    return {key: _param(value) for key, value in params.items()} | {
+        "provenance": lambda w: job_provenance(rule_name, tuple(sorted(w.items())))
+    }
+
+
+def manifest(rule_name, *wildcards):
+    """Output ``manifest``: where a job of the rule writes its provenance."""
+    return prov.manifest_path(rule_name, {w: "{" + w + "}" for w in wildcards})
+
+
+@functools.cache
+def _producer(path):
+    """The rule that makes ``path`` (None for a source file)."""
+    return next((r for r in workflow.rules if r.name in PARAMS and r.is_producer(path)), None)
+
+
+@functools.cache
+def _source_digest(path):
+    return prov.file_digest(path) if Path(path).is_file() else "missing"
+
+
+@functools.cache
+def job_provenance(rule_name, wildcard_items):
+    """Fingerprint of the job of ``rule_name`` with these wildcards (its params and its
+    inputs' fingerprints, recursively; a source file's is its content digest) and, per input,
+    the fingerprint and manifest it must have. Computed from the config and the sources
+    alone, before any job runs."""
+    wildcards = dict(wildcard_items)
+    made_by = workflow.get_rule(rule_name)
+    inputs = {}
+    for f in map(str, made_by.expand_input(wildcards)[0]):
+        maker = _producer(f)
+        if f in CACHE_ONLY:  # warms a cache; what it computes is in the code inputs already
+            continue
+        if maker is None:
+            inputs[f] = {"fingerprint": _source_digest(f)}
+        else:
+            w = dict(maker.get_wildcards(f))
+            inputs[f] = {
+                "fingerprint": job_provenance(maker.name, tuple(sorted(w.items())))["fingerprint"],
+                "manifest": prov.manifest_path(maker.name, w),
+            }
+    params = {k: _evaluate(v, wildcards) for k, v in PARAMS[rule_name].items()}
+    fp = prov.fingerprint(rule_name, params, {p: v["fingerprint"] for p, v in inputs.items()})
+    return prov.canonical({"fingerprint": fp, "inputs": inputs})
+
+
 ENV = "../envs/maglev.yaml"  # the software of every rule, for --use-conda (the venv otherwise)
 KERNEL = "results/logs/kernel/compiled.txt"  # written once the coupled loop is compiled
+CACHE_ONLY = {KERNEL}  # inputs that order jobs but carry no data: not in a fingerprint
 
 
 wildcard_constraints:
@@ -72,9 +151,12 @@ def study_targets():
 
 def model_sections(wildcards):
     """Bridge and track sections (with overrides) and base model of a model variant: all that
-    shapes its modal basis."""
+    shapes its modal basis (the Rayleigh damping and the fastener dashpots do not: they enter the
+    coupled run, tests/physics/test_modal.py)."""
     sections = variant_sections(config, VARIANTS, wildcards.model)
-    return {key: sections[key] for key in ("base", "bridge", "track")}
+    bridge = {k: v for k, v in sections["bridge"].items() if k != "damping"}
+    track = {k: v for k, v in sections["track"].items() if k != "fastener_damping"}
+    return {"base": sections["base"], "bridge": bridge, "track": track}
 
 
 def case_params(wildcards):
@@ -119,7 +201,7 @@ def figure(name):
     stem = FIGURE_SPECS[name].stem
     return {"png": report(f"results/figures/{stem}.png", category="Figures",
                           caption="../report/figure.rst"),
-            "pdf": f"results/figures/{stem}.pdf"}
+            "pdf": f"results/figures/{stem}.pdf", "manifest": manifest(name)}
 
 
 def case_sim(model):

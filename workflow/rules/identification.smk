@@ -7,11 +7,21 @@ IDENT = config.get("identification", {})
 # what the identification reads: the physics and post-processing sections, not its own result
 IDENT_CONFIG = {k: v for k, v in config.items()
                 if k in ("bridge", "track", "train", "electromagnet", "controller", "simulation",
-                         "irregularity", "metrics")}
+                         "metrics")}
 IDENT_CONFIG["identification"] = {k: v for k, v in IDENT.items() if k != "identified"}
-SAMPLE_CODE = RUN_CODE + code("analysis/identification", "analysis/metrics", "analysis/compare",
-                             "analysis/signals")
-IDENT_CODE = SAMPLE_CODE + code("pipeline/identification")
+
+
+def sampled_out(cfg):
+    """``cfg`` with each value that the identification's unknowns sample set to None: a job
+    that sets them per sample (the UQ) does not read them."""
+    if "unknowns" not in cfg.get("identification", {}):
+        return cfg
+    from maglev_bridge.analysis.identification import set_key, unknowns
+
+    for u in unknowns(cfg["identification"]["unknowns"]):
+        cfg = set_key(cfg, u.key, None)
+    return cfg
+
 
 
 rule identification_design:
@@ -21,12 +31,13 @@ rule identification_design:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
         reported="paper/reported.yaml",
-        kernel=KERNEL,
-        code=IDENT_CODE,
+        kernel=ancient(KERNEL),
+        code=code("identification"),
     output:
         csv="results/identification/design/{batch}.csv",
+        manifest=manifest("identification_design", "batch"),
     params:
-        config=IDENT_CONFIG,
+        **job_params("identification_design", config=IDENT_CONFIG),
     resources:
         mem_mb=1500,
         runtime=30,
@@ -49,15 +60,16 @@ rule identify:
         reported="paper/reported.yaml",
         design=expand("results/identification/design/{batch}.csv",
                       batch=range(IDENT.get("batches", 1))),
-        kernel=KERNEL,
-        code=IDENT_CODE,
+        kernel=ancient(KERNEL),
+        code=code("identification"),
     output:
         identified="results/identification/identified.yaml",
         design="results/identification/design.csv",
         refinement="results/identification/refinement.csv",
         fit="results/identification/fit.csv",
+        manifest=manifest("identify"),
     params:
-        config=IDENT_CONFIG,
+        **job_params("identify", config=IDENT_CONFIG),
     resources:
         mem_mb=1500,
         runtime=60,
@@ -76,15 +88,15 @@ rule convergence:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
-        kernel=KERNEL,
-        code=SAMPLE_CODE + code("pipeline/convergence"),
+        kernel=ancient(KERNEL),
+        code=code("convergence"),
     output:
         csv="results/studies/convergence.csv",
+        manifest=manifest("convergence"),
     params:
-        config={k: v for k, v in config.items()
-                if k in ("bridge", "track", "train", "electromagnet", "controller", "simulation",
-                         "irregularity", "metrics", "modal", "identification")},
-        f_max_check=250.0,
+        **job_params("convergence", config={k: v for k, v in config.items() if k in (
+            "bridge", "track", "train", "electromagnet", "controller", "simulation", "metrics",
+            "modal", "identification")}, f_max_check=250.0),
     log:
         "results/logs/convergence.log",
     benchmark:

@@ -4,10 +4,12 @@
 rule metrics:
     input:
         sim="results/sim/{case}.npz",
+        code=code("metrics"),
     output:
         json="results/metrics/{case}.json",
+        manifest=manifest("metrics", "case"),
     params:
-        metrics=config["metrics"],
+        **job_params("metrics", metrics=config["metrics"]),
     log:
         "results/logs/metrics/{case}.log",
     conda:
@@ -20,10 +22,12 @@ rule modal_summary:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
+        code=code("modal_summary"),
     output:
         json="results/metrics/modal.json",
+        manifest=manifest("modal_summary"),
     params:
-        wavelengths=config["modal"]["fig13_wavelengths"],
+        **job_params("modal_summary", wavelengths=config["modal"]["fig13_wavelengths"]),
     log:
         "results/logs/modal_summary.log",
     conda:
@@ -37,13 +41,14 @@ rule local_study:
     input:
         modal="results/modal/A.npz",
         sim=f"results/sim/{config['paper']['local_study_case']}.npz",
+        code=code("local_study"),
     output:
         npz="results/local/study.npz",
         json="results/metrics/local_modes.json",
+        manifest=manifest("local_study"),
     params:
-        wavelengths=config["paper"]["local_wavelengths"],
-        damping=config["bridge"]["damping"],
-        metrics=config["metrics"],
+        **job_params("local_study", wavelengths=config["paper"]["local_wavelengths"],
+                     damping=config["bridge"]["damping"], metrics=config["metrics"]),
     log:
         "results/logs/local_study.log",
     conda:
@@ -57,13 +62,15 @@ rule local_study_identified:
     input:
         modal="results/modal/A_id.npz",
         sim=lambda w: f"results/sim/{identified_case(config['paper']['local_study_case'])}.npz",
+        code=code("local_study"),
     output:
         npz="results/identification/local_study.npz",
         json="results/identification/local_modes.json",
+        manifest=manifest("local_study_identified"),
     params:
-        wavelengths=config["paper"]["local_wavelengths"],
-        damping=lambda w: variant_sections(config, VARIANTS, "A_id")["bridge"]["damping"],
-        metrics=config["metrics"],
+        **job_params("local_study_identified", wavelengths=config["paper"]["local_wavelengths"],
+                     damping=lambda w: variant_sections(config, VARIANTS, "A_id")["bridge"][
+                         "damping"], metrics=config["metrics"]),
     log:
         "results/logs/local_study_identified.log",
     conda:
@@ -75,11 +82,13 @@ rule local_study_identified:
 rule compare:
     input:
         unpack(comparison_inputs),
+        code=code("compare"),
     output:
         csv="results/paper/comparison.csv",
+        manifest=manifest("compare"),
     params:
-        prominence=config["metrics"]["prominence"],
-        cases=comparison_cases(),
+        **job_params("compare", prominence=config["metrics"]["prominence"],
+                     cases=list(comparison_cases())),
     log:
         "results/logs/compare.log",
     conda:
@@ -88,11 +97,35 @@ rule compare:
         "../scripts/compare.py"
 
 
+# The merged config this DAG runs (every --configfile and --config applied), overrides marked.
+rule resolved_config:
+    input:
+        defaults="workflow/config/config.yaml",
+        code=code("table1"),
+    output:
+        yaml="results/config/resolved.yaml",
+        manifest=manifest("resolved_config"),
+    params:
+        **job_params("resolved_config", config=config),
+    log:
+        "results/logs/resolved_config.log",
+    conda:
+        ENV
+    script:
+        "../scripts/table1.py"
+
+
+# Table 1: every parameter of the config that ran, with its unit and source.
 rule table1:
     input:
-        config="workflow/config/config.yaml",
+        resolved=rules.resolved_config.output.yaml,
+        defaults="workflow/config/config.yaml",
+        code=code("table1"),
     output:
         csv="results/tables/table1.csv",
+        manifest=manifest("table1"),
+    params:
+        **job_params("table1"),
     log:
         "results/logs/table1.log",
     conda:

@@ -5,13 +5,14 @@ rule modal:
     message:
         "Modal extraction of model {wildcards.model}"
     input:
-        code=code("structure"),
+        code=code("modal"),
     output:
         npz="results/modal/{model}.npz",
         csv="results/tables/modes_{model}.csv",
+        manifest=manifest("modal", "model"),
     params:
-        sections=model_sections,
-        modal=config["modal"],
+        **job_params("modal", sections=model_sections,
+                     modal={k: config["modal"][k] for k in ("f_max", "local_energy_share")}),
     resources:
         mem_mb=1000,
         runtime=5,
@@ -30,10 +31,12 @@ rule table2:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
+        code=code("table2"),
     output:
         csv="results/tables/table2.csv",
+        manifest=manifest("table2"),
     params:
-        wavelengths=config["modal"]["table2_wavelengths"],
+        **job_params("table2", wavelengths=config["modal"]["table2_wavelengths"]),
     log:
         "results/logs/table2.log",
     conda:

@@ -13,10 +13,15 @@ rule paper:
         local=rules.local_study.output.json,
         studies=study_targets(),
         identification=identification_targets(),
+        resolved=rules.resolved_config.output.yaml,
+        code=code("paper", "paper/paper.py"),
     output:
         html=report("results/paper/paper.html", category="Paper",
                     caption="../report/paper.rst"),
         ipynb="results/paper/paper.ipynb",
+        manifest=manifest("paper"),
+    params:
+        **job_params("paper"),
     log:
         "results/logs/paper.log",
     conda:
@@ -29,9 +34,12 @@ rule paper:
 rule outputs:
     input:
         schema="workflow/schemas/outputs.yaml",
-        code=code("pipeline/outputs"),
+        code=code("outputs"),
     output:
         md="results/README.md",
+        manifest=manifest("outputs"),
+    params:
+        **job_params("outputs"),
     log:
         "results/logs/outputs.log",
     conda:

@@ -7,11 +7,13 @@ rule kernel:
     message:
         "Compile the coupled loop"
     input:
-        code=RUN_CODE,
+        code=code("kernel"),
     output:
         txt=KERNEL,
+        manifest=manifest("kernel"),
     params:
-        sections={k: config[k] for k in ("train", "electromagnet", "controller", "simulation")},
+        **job_params("kernel", sections={k: config[k] for k in (
+            "train", "electromagnet", "controller", "simulation")}),
     log:
         "results/logs/kernel.log",
     benchmark:
@@ -28,12 +30,12 @@ rule simulate:
     input:
         modal=case_modal,
         kernel=KERNEL,
-        code=RUN_CODE,
+        code=code("simulate"),
     output:
         npz="results/sim/{case}.npz",
+        manifest=manifest("simulate", "case"),
     params:
-        case=case_params,
-        sections=case_sections,
+        **job_params("simulate", case=case_params, sections=case_sections),
     resources:
         mem_mb=simulate_mem_mb,
         runtime=10,

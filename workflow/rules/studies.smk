@@ -1,20 +1,24 @@
 # Extended studies: each is one entry of config["studies"] and one rule here.
 
 
+def study_code(name):
+    """Code input of a study rule: the study adapter and its figure's modules."""
+    return sorted(set(code("studies")) | set(figure_code(name)))
+
+
 # Speed sweep of models A and B: responses and DAF against speed, resonance speeds marked.
 rule speed_sweep:
     input:
         metrics=expand("results/metrics/{case}.json", case=study_cases("speed_sweep")),
         modal=rules.modal_summary.output.json,
         style=STYLE,
-        code=FIGURE_CODE,
+        code=study_code("speed_sweep"),
     output:
         csv="results/studies/speed_sweep.csv",
         **figure("speed_sweep"),
     params:
-        bridge=config["bridge"],
-        track=config["track"],
-        train=config["train"],
+        **job_params("speed_sweep", bridge=config["bridge"], track=config["track"],
+                     train=config["train"]),
     log:
         "results/logs/studies/speed_sweep.log",
     conda:
@@ -28,10 +32,12 @@ rule irregularity_study:
     input:
         metrics=expand("results/metrics/{case}.json", case=study_cases("irregularity")),
         style=STYLE,
-        code=FIGURE_CODE,
+        code=study_code("irregularity_study"),
     output:
         csv="results/studies/irregularity.csv",
         **figure("irregularity_study"),
+    params:
+        **job_params("irregularity_study"),
     log:
         "results/logs/studies/irregularity.log",
     conda:
@@ -46,12 +52,12 @@ rule track_parameters:
         modal=[f"results/modal/{r['variant']}.npz" for r in TRACK_ROWS],
         metrics=[f"results/metrics/{r['case']}.json" for r in TRACK_ROWS],
         style=STYLE,
-        code=FIGURE_CODE,
+        code=study_code("track_parameters"),
     output:
         csv="results/studies/track_parameters.csv",
         **figure("track_parameters"),
     params:
-        variants=TRACK_ROWS,
+        **job_params("track_parameters", variants=TRACK_ROWS),
     log:
         "results/logs/studies/track_parameters.log",
     conda:

@@ -3,6 +3,8 @@
 # model, in config "uq.batches" jobs (one process each), then the bands and the indices.
 
 UQ = config.get("uq", {})
+# what a UQ batch reads: the identification's config with the values it samples left out
+UQ_CONFIG = sampled_out(IDENT_CONFIG) | {"uq": UQ}
 
 
 rule uq_batch:
@@ -11,12 +13,13 @@ rule uq_batch:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
-        kernel=KERNEL,
-        code=SAMPLE_CODE + code("analysis/uq", "pipeline/uq"),
+        kernel=ancient(KERNEL),
+        code=code("uq"),
     output:
         csv="results/uq/batches/{batch}.csv",
+        manifest=manifest("uq_batch", "batch"),
     params:
-        config=IDENT_CONFIG | {"uq": UQ},
+        **job_params("uq_batch", config=UQ_CONFIG),
     resources:
         mem_mb=1500,
         runtime=60,
@@ -38,13 +41,14 @@ rule uq:
     input:
         batches=expand("results/uq/batches/{batch}.csv", batch=range(UQ.get("batches", 1))),
         reported="paper/reported.yaml",
-        code=code("analysis/uq", "pipeline/uq"),
+        code=code("uq"),
     output:
         samples="results/uq/samples.csv",
         bands="results/uq/bands.csv",
         indices="results/uq/indices.csv",
+        manifest=manifest("uq"),
     params:
-        config=IDENT_CONFIG | {"uq": UQ},
+        **job_params("uq", config=UQ_CONFIG),
     log:
         "results/logs/uq/collect.log",
     conda:

@@ -1,10 +1,10 @@
 """Snakemake adapter of rule `compare`."""
 
 from maglev_bridge.pipeline.compare import compare_stage
-from maglev_bridge.pipeline.log import log_to
+from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
-with log_to(sm.log[0]):
+with job(sm):
     cases = {key: sm.input[f"case_{i}"] for i, key in enumerate(sm.params.cases)}
     identified = None
     if "id_local" in sm.input.keys():

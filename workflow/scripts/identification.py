@@ -3,11 +3,11 @@
 from pathlib import Path
 
 from maglev_bridge.pipeline import identification as stage
-from maglev_bridge.pipeline.log import log_to
+from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 bases = {"A": sm.input.a, "B": sm.input.b}
-with log_to(sm.log[0]):
+with job(sm):
     if sm.rule == "identify":
         out = Path(sm.output.identified).parent
         stage.identify_stage(sm.params.config, bases, sm.input.reported, sm.input.design, out)

@@ -1,10 +1,10 @@
 """Snakemake adapter of rule `local_study`."""
 
-from maglev_bridge.pipeline.log import log_to
 from maglev_bridge.pipeline.metrics import local_study_stage
+from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
-with log_to(sm.log[0]):
+with job(sm):
     p = sm.params
     local_study_stage(
         sm.input.modal,

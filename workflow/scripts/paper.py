@@ -2,9 +2,9 @@
 
 from pathlib import Path
 
-from maglev_bridge.pipeline.log import log_to
 from maglev_bridge.pipeline.paper import render_paper
+from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
-with log_to(sm.log[0]):
+with job(sm):
     render_paper(sm.input.source, Path.cwd(), sm.output.ipynb, sm.output.html)

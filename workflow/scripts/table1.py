@@ -1,8 +1,11 @@
-"""Snakemake adapter of rule `table1`."""
+"""Snakemake adapter of rules `resolved_config` and `table1`."""
 
-from maglev_bridge.pipeline.log import log_to
-from maglev_bridge.pipeline.tables import table1
+from maglev_bridge.pipeline.provenance import job
+from maglev_bridge.pipeline.tables import resolved_config, table1
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
-with log_to(sm.log[0]):
-    table1(sm.input.config, sm.output.csv)
+with job(sm):
+    if sm.rule == "resolved_config":
+        resolved_config(sm.params.config, sm.input.defaults, sm.output.yaml)
+    else:
+        table1(sm.input.resolved, sm.input.defaults, sm.output.csv)

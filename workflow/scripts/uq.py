@@ -3,10 +3,10 @@
 from pathlib import Path
 
 from maglev_bridge.pipeline import uq as stage
-from maglev_bridge.pipeline.log import log_to
+from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
-with log_to(sm.log[0]):
+with job(sm):
     if sm.rule == "uq":
         out = Path(sm.output.samples).parent
         stage.uq_collect_stage(sm.params.config, sm.input.reported, sm.input.batches, out)

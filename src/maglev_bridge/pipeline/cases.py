@@ -151,10 +151,14 @@ def variant_sections(
 
 
 def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict) -> dict:
-    """Every section a coupled run of ``case`` reads (``runner.run_case``)."""
+    """Every section a coupled run of ``case`` reads (``runner.run_case``): ``irregularity``
+    only for a case with ``irregularity_seed``."""
     sections = variant_sections(config, variants, case["model"])
     del sections["base"]
-    return sections | {"simulation": config["simulation"], "irregularity": config["irregularity"]}
+    sections["simulation"] = config["simulation"]
+    if case.get("irregularity_seed") is not None:
+        sections["irregularity"] = config["irregularity"]
+    return sections
 
 
 def track_parameter_variants(config: dict[str, Any]) -> dict[str, dict]:

@@ -29,6 +29,10 @@ class FigureSpec:
     group: str = "paper"
     fixed: tuple[tuple[str, Any], ...] = ()
 
+    def modules(self) -> list[str]:
+        """The ``report`` modules (file stems) that hold its data and plot functions."""
+        return sorted({name.rsplit(".", 1)[0] for name in (self.data, self.plot)})
+
     def functions(self) -> tuple[Callable[..., dict[str, Any]], Callable[..., Any]]:
         """(data, plot), imported."""
         data, plot = (_resolve(name) for name in (self.data, self.plot))
