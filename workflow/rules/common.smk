@@ -294,3 +294,10 @@ def refuse_target(kind, known, key):
         )
 
     return refuse
+
+
+# A result that lost bytes after its job wrote it (a full disk, a copy cut short) is removed
+# before the DAG is built, so it is rebuilt instead of being read (provenance.remove_damaged).
+if workflow.is_main_process:
+    for _line in prov.remove_damaged(dry_run=workflow.dryrun):
+        print(f"maglev-bridge: damaged result {_line}", file=sys.stderr)

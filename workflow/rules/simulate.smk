@@ -3,6 +3,9 @@
 # load it instead of each compiling it (~20 s each).
 
 
+KERNEL_SECTIONS = {k: config[k] for k in ("train", "electromagnet", "controller", "simulation")}
+
+
 rule kernel:
     message:
         "Compile the coupled loop"
@@ -12,8 +15,9 @@ rule kernel:
         txt=KERNEL,
         manifest=manifest("kernel"),
     params:
-        **job_params("kernel", sections={k: config[k] for k in (
-            "train", "electromagnet", "controller", "simulation")}),
+        # the compiled loop depends on the types of these sections' values, not on the values
+        # (the warm-up run reads them from snakemake.config): a new value compiles nothing
+        **job_params("kernel", types=prov.type_signature(KERNEL_SECTIONS)),
     log:
         "results/logs/kernel.log",
     benchmark:

@@ -1,7 +1,7 @@
 """Snakemake adapter of rule `simulate`."""
 
-from maglev_bridge.pipeline.simulate import simulate_stage
 from maglev_bridge.pipeline.provenance import job
+from maglev_bridge.pipeline.simulate import simulate_stage
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):

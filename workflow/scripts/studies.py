@@ -33,4 +33,6 @@ with job(sm):
     if sm.rule not in TABLES:
         raise ValueError(f"rule {sm.rule!r} is not a study of this adapter (known: {list(TABLES)})")
     params = TABLES[sm.rule]()
-    figure_stage(sm.rule, {"csv": sm.output.csv}, params, sm.input.style, [sm.output.png, sm.output.pdf])
+    figure_stage(
+        sm.rule, {"csv": sm.output.csv}, params, sm.input.style, [sm.output.png, sm.output.pdf]
+    )

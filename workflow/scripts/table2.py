@@ -1,7 +1,7 @@
 """Snakemake adapter of rule `table2`."""
 
-from maglev_bridge.pipeline.tables import table2
 from maglev_bridge.pipeline.provenance import job
+from maglev_bridge.pipeline.tables import table2
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):

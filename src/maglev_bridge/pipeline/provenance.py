@@ -131,6 +131,16 @@ def canonical(value: Any) -> Any:
     return value
 
 
+def type_signature(value: Any) -> Any:
+    """``value`` with every leaf replaced by its type's name: what a compiled (numba) function
+    specialises on, where the values themselves do not change the compiled code."""
+    if isinstance(value, Mapping):
+        return {str(k): type_signature(value[k]) for k in sorted(value, key=str)}
+    if isinstance(value, list | tuple):
+        return [type_signature(v) for v in value]
+    return type(value).__name__
+
+
 def digest(value: Any) -> str:
     """SHA-256 (hex) of the canonical JSON of ``value``."""
     text = json.dumps(canonical(value), sort_keys=True, separators=(",", ":"), allow_nan=True)
@@ -192,9 +202,9 @@ def check_inputs(provenance: Mapping[str, Any]) -> None:
         written = manifest["outputs"].get(path)
         if written is None or not Path(path).is_file():
             problems.append(f"{path}: missing, or not an output of {expected['manifest']}")
-        elif Path(path).stat().st_size != written["bytes"] or file_digest(path) != written[
-            "sha256"
-        ]:
+        elif (
+            Path(path).stat().st_size != written["bytes"] or file_digest(path) != written["sha256"]
+        ):
             problems.append(
                 f"{path}: changed after rule `{manifest['rule']}` wrote it (truncated or "
                 f"edited; {expected['manifest']} records {written['bytes']} bytes)"
@@ -234,10 +244,10 @@ def write_manifest(
     tmp.replace(path)
 
 
-def damaged_outputs(root: Path | str = ".") -> list[str]:
+def damaged_outputs(root: Path | str = ".") -> dict[str, str]:
     """Result files that no longer have the size their job's manifest records (truncated or
-    rewritten after the job): a cheap check before the DAG is built."""
-    out = []
+    rewritten after the job), path -> what is wrong: a cheap check before the DAG is built."""
+    out = {}
     for manifest in sorted(Path(root, MANIFESTS).rglob("*.json")):
         try:
             record = json.loads(manifest.read_text())
@@ -246,11 +256,23 @@ def damaged_outputs(root: Path | str = ".") -> list[str]:
         for path, written in record.get("outputs", {}).items():
             file = Path(root, path)
             if file.is_file() and file.stat().st_size != written["bytes"]:
-                out.append(
-                    f"{path}: {file.stat().st_size} bytes, rule `{record['rule']}` wrote "
+                out[path] = (
+                    f"{file.stat().st_size} bytes, but rule `{record['rule']}` wrote "
                     f"{written['bytes']} ({manifest.relative_to(root)})"
                 )
     return out
+
+
+def remove_damaged(root: Path | str = ".", dry_run: bool = False) -> list[str]:
+    """Delete every damaged result (``damaged_outputs``) and its manifest, so that Snakemake
+    rebuilds it when a target needs it; one line per file, saying what was (or, in a dry run,
+    would be) removed."""
+    lines = []
+    for path, why in damaged_outputs(root).items():
+        lines.append(f"{path}: {why}: {'would be removed' if dry_run else 'removed'}, to rebuild")
+        if not dry_run:
+            Path(root, path).unlink()
+    return lines
 
 
 @contextmanager
