@@ -27,7 +27,16 @@ from maglev_bridge.pipeline import io
 
 ROOT = Path.cwd()
 RES = ROOT / "results"
-cfg = yaml.safe_load((ROOT / "workflow/config/config.yaml").read_text())
+DECLARED = globals().get("DECLARED")  # rule paper's inputs (pipeline.paper.render_paper)
+
+
+def have(rel):
+    """Whether the paper reads results/``rel``: declared by its rule (or, run by hand, there)."""
+    return (RES / rel).exists() if DECLARED is None else f"results/{rel}" in DECLARED
+
+
+cfg = yaml.safe_load((RES / "config/resolved.yaml").read_text())  # the config that ran
+values = io.load_json(RES / "paper/values.json")  # derived numbers the prose quotes
 modal = io.load_json(RES / "metrics/modal.json")
 cases = cfg["paper"]["cases"]
 A = io.load_json(RES / f"metrics/{cases['A']}.json")
@@ -120,7 +129,7 @@ display(Markdown(
 
 # %% tags=["remove-input"]
 conv_path = RES / "studies/convergence.csv"
-if conv_path.exists():
+if have("studies/convergence.csv"):
     conv = pd.read_csv(conv_path)
     conv["dt"] = conv["dt"].map(lambda x: f"{x:.3g} s")
     conv["bridge_defl_max"] = conv["bridge_defl_max"] * mm
@@ -222,7 +231,7 @@ display(Markdown(
 figure("fig11_force_gap", "Fig. 11. Suspension force and gap in time.")
 figure("fig12_force_spectra", "Fig. 12. Spectra of the suspension force.")
 cont_path = RES / "metrics/A_cont_100.json"
-if cont_path.exists():
+if have("metrics/A_cont_100.json"):
     cont = io.load_json(cont_path)
     display(Markdown(
         f"**Rail ends.** The FE model's F-rail ends at {cfg['track']['rail_x'][0]:g} and "
@@ -293,17 +302,12 @@ if "identified" in ident_cmp:
 
 # %% tags=["remove-input"]
 studies_dir = RES / "studies"
-if (studies_dir / "speed_sweep.csv").exists():
+if have("studies/speed_sweep.csv"):
     sweep = pd.read_csv(studies_dir / "speed_sweep.csv")
     a = sweep[sweep["model"] == "A"].set_index("speed_kmh")
     b = sweep[sweep["model"] == "B"].set_index("speed_kmh")
-    worst = a["rail_acc80_max"].idxmax()
-    from maglev_bridge.analysis.studies import resonance_speeds
-
-    marks = resonance_speeds(modal["f1_A"], cfg["train"]["module_pitch"],
-                             float(pd.Series([v["freq"] for v in modal["local"].values()]).median()),
-                             cfg["track"]["support_spacing"], (worst - 10, worst + 10))
-    near = min(marks, key=lambda m: abs(m[0] - worst)) if marks else None
+    sv = values["speed_sweep"]
+    worst, near = sv["worst_speed_kmh"], sv["nearest_resonance"]
     display(Markdown(
         f"**Speed sweep** ({sweep['speed_kmh'].min():.0f}-{sweep['speed_kmh'].max():.0f} km/h). "
         f"The bridge deflection barely grows with speed (DAF at most {sweep['daf'].max():.3f}: "
@@ -312,14 +316,15 @@ if (studies_dir / "speed_sweep.csv").exists():
         f"{b['bridge_acc20_max'].max():.3f} m/s² (B) at most. The F-rail's 80 Hz "
         f"acceleration ranges over {a['rail_acc80_max'].min():.2f}-"
         f"{a['rail_acc80_max'].max():.2f} m/s², largest at {worst:.0f} km/h"
-        + (f"; the nearest predicted resonance speed is {near[0]:.0f} km/h ({near[1]})"
-           if near else "; no predicted resonance speed lies within 10 km/h of it")
+        + (f"; the nearest predicted resonance speed is {near['speed_kmh']:.0f} km/h "
+           f"({near['label']})" if near else
+           f"; no predicted resonance speed lies within {sv['window_kmh']:g} km/h of it")
         + f". Model A fluctuates more than B at "
         f"{int((a['force_std'] > b['force_std']).sum())} of {len(a)} speeds."))
     figure("study_speed_sweep", "Speed sweep: responses of models A and B against speed; dashed: "
            "predicted resonance speeds f = v/λ for the bridge's f1 at the module pitch and the "
            "F-rail's local band at the rail-bed spacing.")
-if (studies_dir / "irregularity.csv").exists():
+if have("studies/irregularity.csv"):
     irr = pd.read_csv(studies_dir / "irregularity.csv")
     rough = irr[irr["seed"].notna()].groupby("model")
     smooth = irr[irr["seed"].isna()].set_index("model")
@@ -332,7 +337,7 @@ if (studies_dir / "irregularity.csv").exists():
         "cent: the levitation control tracks the long waves, and the short waves are filtered by "
         "the magnet length."))
     figure("study_irregularity", "Smooth guideway (squares) against five random profiles (dots).")
-if (studies_dir / "track_parameters.csv").exists():
+if have("studies/track_parameters.csv"):
     tp = pd.read_csv(studies_dir / "track_parameters.csv")
     table(tp[["variant", "k_support", "support_spacing", "local_min_hz", "local_median_hz",
               "rail_local_share", "bridge_acc_local_amp", "rail_acc80_max", "force_local_amp"]])
@@ -368,7 +373,7 @@ if (studies_dir / "track_parameters.csv").exists():
 
 # %% tags=["remove-input"]
 ident_path = RES / "identification/identified.yaml"
-if ident_path.exists():
+if have("identification/identified.yaml"):
     found = yaml.safe_load(ident_path.read_text())
     spec = cfg["identification"]["unknowns"]
     rows = []
@@ -393,20 +398,14 @@ if ident_path.exists():
         f"(paper {paper('bridge_acc80_A', 'rail_acc80_A')}): spreading each force over 0.7-0.8 m filters out rail-bed "
         "passing (harmonic k of v/1.2 m by sinc(π k l_s / 1.2 m)), so the paper's 80 Hz values "
         "need point forces, as eq. (7) is printed."))
-    from maglev_bridge.analysis.signals import amplitude_spectrum, band_peak, lowpass
-
-    run_id, meta_id = io.load_npz(RES / f"sim/{cfg['paper']['cases']['A'].replace('A', 'A_id', 1)}.npz")
-    dt_id = float(run_id["t"][1] - run_id["t"][0])
-    f_id, amp_id = amplitude_spectrum(lowpass(run_id["bridge_acc"].astype(float), dt_id, 80.0),
-                                      dt_id, 0.01)
-    f_top, a_top = band_peak(f_id, amp_id, (20.0, 80.0))
-    f_loc, a_loc = band_peak(f_id, amp_id, (55.0, 75.0))
-    module_rate = meta_id["speed"] / cfg["train"]["module_pitch"]
-    modes_a = pd.read_csv(RES / "tables/modes_A.csv")
-    nearest = modes_a.iloc[(modes_a["freq_hz"] - f_top).abs().argsort()[:1]].iloc[0]
+    lines = values["identified_bridge_lines"]
+    f_top, a_top = lines["top"]["freq"], lines["top"]["amplitude"]
+    f_loc, a_loc = lines["local"]["freq"], lines["local"]["amplitude"]
+    module_rate, nearest = lines["module_rate"], lines["nearest_mode"]
     display(Markdown(
-        "*What carries the identified set's 80 Hz bridge response.* Its largest line above "
-        f"20 Hz is at {f_top:.1f} Hz ({a_top:.4f} m/s²) = {f_top / module_rate:.2f} x the "
+        f"*What carries the identified set's {lines['band'][1]:g} Hz bridge response.* Its "
+        f"largest line above {lines['band'][0]:g} Hz is at {f_top:.1f} Hz ({a_top:.4f} m/s²) = "
+        f"{f_top / module_rate:.2f} x the "
         f"module-passing rate v / {cfg['train']['module_pitch']} m = {module_rate:.2f} Hz: the "
         f"gaps between {found['identified']['magnet_length']:.3g} m magnets excite mode "
         f"{int(nearest['mode'])} ({nearest['freq_hz']:.1f} Hz, {nearest['description']}, "
@@ -419,7 +418,7 @@ if ident_path.exists():
     figure("fig12_force_spectra_identified", "Fig. 12 on the identified set: suspension-force "
            "spectra.")
 bands_path = RES / "uq/bands.csv"
-if bands_path.exists():
+if have("uq/bands.csv"):
     bands = pd.read_csv(bands_path)
     samples = pd.read_csv(RES / "uq/samples.csv")
     indices = pd.read_csv(RES / "uq/indices.csv")
@@ -447,10 +446,15 @@ shown["why it differs"] = [differences[i]["reason"] if i in differences else ""
                            for i in shown["id"]]
 for col in ("rel_error", "rel_error_identified"):
     shown[col] = shown[col].map(lambda x: "" if pd.isna(x) else f"{100 * x:+.1f} %")
-shown["5-95 % band"] = [
-    "" if pd.isna(lo) else f"{lo:.4g} - {hi:.4g}" + (" (contains paper)" if inside else
-                                                      " (excludes paper)")
-    for lo, hi, inside in zip(shown["p05"], shown["p95"], shown["inside"], strict=True)]
+if have("uq/bands.csv"):  # the band columns come from the UQ's own file
+    band = pd.read_csv(bands_path).set_index("id")
+    shown[["p05", "p95", "inside"]] = band.reindex(shown["id"])[["p05", "p95", "inside"]].values
+    shown["5-95 % band"] = [
+        "" if pd.isna(lo) else f"{lo:.4g} - {hi:.4g}" + (" (contains paper)" if inside else
+                                                          " (excludes paper)")
+        for lo, hi, inside in zip(shown["p05"], shown["p95"], shown["inside"], strict=True)]
+else:
+    shown["5-95 % band"] = "(no UQ in this run)"
 shown = shown[["id", "quantity", "unit", "paper", "tolerance", "reproduced", "rel_error",
                "status", "identified", "rel_error_identified", "status_identified",
                "5-95 % band", "why it differs"]]

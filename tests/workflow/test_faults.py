@@ -1,6 +1,6 @@
 """Fault injection on the smoke DAG: a run killed mid-way resumes to the same bytes as an
-uninterrupted one, a corrupt intermediate is named with the rule that makes it, and physically
-bad inputs are refused with the key named and no output left behind.
+uninterrupted one, and physically bad inputs are refused with the key named and no output left
+behind (damaged intermediates: tests/workflow/test_stale.py).
 
 Each run happens in a scratch copy of the workflow (as in tests/workflow/test_workflow.py).
 """
@@ -130,17 +130,3 @@ def test_target_that_is_not_a_case_is_named(tmp_path):
     run = snakemake(workdir, "-n", "results/sim/A_99.npz", *SMOKE)
     assert run.returncode != 0
     assert "'A_99' is not a configured case (config key 'cases'" in run.stderr + run.stdout
-
-
-def test_corrupt_intermediate_is_named_with_its_rule(reference):
-    """Half of results/modal/A.npz cut off (a write that died): the next run of a case on it
-    stops naming the file and rule `modal`, and leaves no simulation behind."""
-    basis = reference / "results/modal/A.npz"
-    data = basis.read_bytes()
-    basis.write_bytes(data[: len(data) // 2])
-    run = snakemake(reference, "results/sim/A_100.npz", *SMOKE)
-    assert run.returncode != 0
-    out = run.stderr + run.stdout
-    assert "results/modal/A.npz: truncated or not a valid npz file" in out
-    assert "rule `modal`" in out
-    assert not (reference / "results/sim/A_100.npz").exists()

@@ -21,6 +21,7 @@ from maglev_bridge.pipeline.cases import identified_name, variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.guards import run_size
+from maglev_bridge.structure.bridge import read_sections
 from maglev_bridge.pipeline import provenance as prov
 from snakemake.iocontainers import Wildcards
 from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS, stems as figure_stems
@@ -86,7 +87,7 @@ def job_params(rule_name, **params):
 
 def manifest(rule_name, *wildcards):
     """Output ``manifest``: where a job of the rule writes its provenance."""
-    return prov.manifest_path(rule_name, {w: "{" + w + "}" for w in wildcards})
+    return prov.manifest_path(rule_name, {w: f"{{{w}}}" for w in wildcards})
 
 
 @functools.cache
@@ -154,9 +155,11 @@ def model_sections(wildcards):
     shapes its modal basis (the Rayleigh damping and the fastener dashpots do not: they enter the
     coupled run, tests/physics/test_modal.py)."""
     sections = variant_sections(config, VARIANTS, wildcards.model)
-    bridge = {k: v for k, v in sections["bridge"].items() if k != "damping"}
-    track = {k: v for k, v in sections["track"].items() if k != "fastener_damping"}
-    return {"base": sections["base"], "bridge": bridge, "track": track}
+    out = {"base": sections["base"]}
+    out["bridge"] = {k: v for k, v in sections["bridge"].items() if k != "damping"}
+    if "track" in read_sections(sections["base"]):
+        out["track"] = {k: v for k, v in sections["track"].items() if k != "fastener_damping"}
+    return out
 
 
 def case_params(wildcards):
@@ -229,7 +232,9 @@ def identified_case(case):
 
 def comparison_inputs(wildcards):
     """Inputs of rule compare; case metrics are named case_0, case_1, ... in key order, their
-    identified-set twins id_case_0, ... (when the config has an identified set)."""
+    identified-set twins id_case_0, ... (when the config has an identified set). Neither the UQ
+    nor the convergence study: the comparison is a quick target (the UQ's bands are in
+    results/uq/bands.csv)."""
     cases = {f"case_{i}": f"results/metrics/{c}.json"
              for i, c in enumerate(comparison_cases().values())}
     out = {"reported": "paper/reported.yaml", "modal": "results/metrics/modal.json",
@@ -238,10 +243,6 @@ def comparison_inputs(wildcards):
         out["id_local"] = "results/identification/local_modes.json"
         out |= {f"id_case_{i}": f"results/metrics/{identified_case(c)}.json"
                 for i, c in enumerate(comparison_cases().values())}
-    if "uq" in config:
-        out["bands"] = "results/uq/bands.csv"
-    if "identification" in config:  # the dt guard of the convergence study passed
-        out["convergence"] = "results/studies/convergence.csv"
     return out
 
 
@@ -294,6 +295,76 @@ def refuse_target(kind, known, key):
         )
 
     return refuse
+
+
+def study_code(name):
+    """Code input of the study ``name``'s rule, its adapter and its figure modules."""
+    return sorted(set(code("studies")) | set(figure_code(name)))
+
+
+def sampled_out(cfg):
+    """``cfg`` with each value that the identification's unknowns sample set to None: a job
+    that sets them per sample (the UQ) does not read them."""
+    if "unknowns" not in cfg.get("identification", {}):
+        return cfg
+    from maglev_bridge.analysis.identification import set_key, unknowns
+
+    for u in unknowns(cfg["identification"]["unknowns"]):
+        cfg = set_key(cfg, u.key, None)
+    return cfg
+
+
+def paper_value_inputs(wildcards):
+    """The inputs of rule paper_values, the speed sweep and the identified set (if configured)."""
+    out = {}
+    if "speed_sweep" in config.get("studies", {}):
+        out |= {"sweep": "results/studies/speed_sweep.csv", "modal": "results/metrics/modal.json"}
+    if HAS_IDENTIFIED:
+        out |= {"sim_id": f"results/sim/{identified_case(config['paper']['cases']['A'])}.npz",
+                "modes_a": "results/tables/modes_A.csv"}
+    return out
+
+
+def sweep_step_kmh():
+    """The speed sweep's step (the window of its nearest resonance), None without a sweep."""
+    spec = config.get("studies", {}).get("speed_sweep", {}).get("speeds_kmh")
+    if spec is None:
+        return None
+    return spec["step"] if isinstance(spec, dict) else float(np.min(np.diff(sorted(spec))))
+
+
+def paper_inputs(with_uq):
+    """Input function of the paper rules, every result the notebook reads (it reads no other,
+    pipeline.paper.render_paper), the UQ's only ``with_uq``."""
+    uq = tuple(f"results/figures/{stem}" for stem in figure_stems("uq")) + ("results/uq/",)
+
+    def inputs(wildcards):
+        out = {
+            "source": "paper/paper.py",
+            "differences": "paper/differences.yaml",
+            "template": "paper/template/offline/index.html.j2",
+            "comparison": rules.compare.output.csv,
+            "figures": [f"results/figures/{stem}.png" for stem in figure_stems("paper")],
+            "tables": ["results/tables/table1.csv", "results/tables/table2.csv",
+                       *expand("results/tables/modes_{model}.csv", model=["A", "B"])],
+            "metrics": [rules.modal_summary.output.json,
+                        *(f"results/metrics/{c}.json" for c in config["paper"]["cases"].values())],
+            "sims": [case_sim("A")],
+            "local": rules.local_study.output.json,
+            "studies": study_targets(),
+            "identification": [t for t in identification_targets()
+                               if with_uq or not t.startswith(uq)],
+            "resolved": rules.resolved_config.output.yaml,
+            "values": rules.paper_values.output.json,
+            "code": code("paper", "paper/paper.py"),
+        }
+        if "identification" in config:
+            out["design"] = "results/identification/design.csv"
+        if "A_cont_100" in CASES:
+            out["rail_ends"] = "results/metrics/A_cont_100.json"
+        return out
+
+    return inputs
 
 
 # A result that lost bytes after its job wrote it (a full disk, a copy cut short) is removed

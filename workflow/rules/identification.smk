@@ -11,18 +11,6 @@ IDENT_CONFIG = {k: v for k, v in config.items()
 IDENT_CONFIG["identification"] = {k: v for k, v in IDENT.items() if k != "identified"}
 
 
-def sampled_out(cfg):
-    """``cfg`` with each value that the identification's unknowns sample set to None: a job
-    that sets them per sample (the UQ) does not read them."""
-    if "unknowns" not in cfg.get("identification", {}):
-        return cfg
-    from maglev_bridge.analysis.identification import set_key, unknowns
-
-    for u in unknowns(cfg["identification"]["unknowns"]):
-        cfg = set_key(cfg, u.key, None)
-    return cfg
-
-
 
 rule identification_design:
     message:

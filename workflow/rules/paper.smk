@@ -1,33 +1,51 @@
 # The regenerated paper: paper/paper.py (jupytext) executed against results/, exported to HTML.
 
 
-rule paper:
+# The derived numbers the paper's prose quotes (results/paper/values.json).
+rule paper_values:
     input:
-        source="paper/paper.py",
-        differences="paper/differences.yaml",
-        template="paper/template/offline/index.html.j2",
-        comparison=rules.compare.output.csv,
-        figures=[f"results/figures/{stem}.png" for stem in figure_stems("paper")],
-        tables=["results/tables/table1.csv", "results/tables/table2.csv"],
-        metrics=rules.modal_summary.output.json,
-        local=rules.local_study.output.json,
-        studies=study_targets(),
-        identification=identification_targets(),
-        resolved=rules.resolved_config.output.yaml,
-        code=code("paper", "paper/paper.py"),
+        unpack(paper_value_inputs),
+        code=code("paper_values"),
     output:
-        html=report("results/paper/paper.html", category="Paper",
-                    caption="../report/paper.rst"),
-        ipynb="results/paper/paper.ipynb",
-        manifest=manifest("paper"),
+        json="results/paper/values.json",
+        manifest=manifest("paper_values"),
     params:
-        **job_params("paper"),
+        **job_params("paper_values", metrics={k: config["metrics"][k] for k in (
+            "lowpass", "spectrum_resolution", "acc_bands")},
+            module_pitch=config["train"]["module_pitch"],
+            support_spacing=config["track"]["support_spacing"], sweep_step_kmh=sweep_step_kmh()),
     log:
-        "results/logs/paper.log",
+        "results/logs/paper_values.log",
     conda:
         ENV
     script:
-        "../scripts/paper.py"
+        "../scripts/paper_values.py"
+
+
+
+# The paper (results/paper/paper.html) and the quick paper without the UQ
+# (results/paper/quick/paper.html): the same notebook on the results each declares.
+for _name, _with_uq, _dir in (("paper", True, "results/paper"),
+                              ("paper_quick", False, "results/paper/quick")):
+
+    rule:
+        name:
+            _name
+        input:
+            unpack(paper_inputs(_with_uq)),
+        output:
+            html=report(f"{_dir}/paper.html", category="Paper", caption="../report/paper.rst")
+            if _with_uq else f"{_dir}/paper.html",
+            ipynb=f"{_dir}/paper.ipynb",
+            manifest=manifest(_name),
+        params:
+            **job_params(_name),
+        log:
+            f"results/logs/{_name}.log",
+        conda:
+            ENV
+        script:
+            "../scripts/paper.py"
 
 
 # results/README.md: every key and column of the result files with its unit.

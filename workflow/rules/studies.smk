@@ -1,11 +1,6 @@
 # Extended studies: each is one entry of config["studies"] and one rule here.
 
 
-def study_code(name):
-    """Code input of a study rule: the study adapter and its figure's modules."""
-    return sorted(set(code("studies")) | set(figure_code(name)))
-
-
 # Speed sweep of models A and B: responses and DAF against speed, resonance speeds marked.
 rule speed_sweep:
     input:

@@ -178,7 +178,7 @@ files:
   results/studies/convergence.csv: [set, model, dt, f_max, n_modes, bridge_acc80_max,
     rail_acc80_max, bridge_defl_max]
   results/paper/comparison.csv: [id, quantity, where, unit, paper, reproduced, rel_error, tolerance,
-    status, identified, rel_error_identified, status_identified, p05, p95, inside]
+    status, identified, rel_error_identified, status_identified]
   results/uq/bands.csv: [id, p05, p50, p95, paper, inside, holds_share, n_runs]
   results/uq/indices.csv: [id, unknown, S1, S1_conf, ST, ST_conf, refused_runs]
   results/uq/samples.csv: [sample, load_model, fastener_damping, zeta, f_anchor, magnet_length,

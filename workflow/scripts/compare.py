@@ -20,5 +20,4 @@ with job(sm):
         sm.params.prominence,
         sm.output.csv,
         identified,
-        sm.input.get("bands"),
     )

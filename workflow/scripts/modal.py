@@ -7,4 +7,4 @@ sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):
     p = sm.params
     v = p.sections
-    modal_stage(v["bridge"], v["track"], p.modal, v["base"], sm.output.npz, sm.output.csv)
+    modal_stage(v["bridge"], v.get("track", {}), p.modal, v["base"], sm.output.npz, sm.output.csv)

@@ -1,4 +1,4 @@
-"""Snakemake adapter of rule `paper`."""
+"""Snakemake adapter of rules `paper` and `paper_quick`."""
 
 from pathlib import Path
 
@@ -7,4 +7,6 @@ from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):
-    render_paper(sm.input.source, Path.cwd(), sm.output.ipynb, sm.output.html)
+    declared = [str(f) for name, f in sm.input.items() if name != "code"]
+    declared += [str(f) for f in sm.input if str(f) not in declared]  # list-valued inputs
+    render_paper(sm.input.source, Path.cwd(), sm.output.ipynb, sm.output.html, declared)

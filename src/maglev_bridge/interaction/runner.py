@@ -93,6 +93,7 @@ def _stability(train, ctrl, track, span: float) -> dict[str, Any]:
 def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -> dict[str, Any]:
     """What a run records next to its histories (the npz ``meta``)."""
     bridge, em, iters = sections["bridge"], sections["electromagnet"], history.iterations[1:]
+    track_read = "track" in sections  # a model without F-rail does not read it
     return {
         "case": name,
         **case,
@@ -121,8 +122,7 @@ def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -
             "controller": sections["controller"],
             "simulation": sim,
             "damping": bridge["damping"],
-            "fastener_damping": sections["track"]["fastener_damping"],
-            "rail_ends": sections["track"]["rail_ends"],
+            **{k: sections["track"][k] for k in ("fastener_damping", "rail_ends") if track_read},
         },
     }
 

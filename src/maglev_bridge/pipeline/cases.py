@@ -151,10 +151,13 @@ def variant_sections(
 
 
 def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict) -> dict:
-    """Every section a coupled run of ``case`` reads (``runner.run_case``): ``irregularity``
-    only for a case with ``irregularity_seed``."""
+    """Every section a coupled run of ``case`` reads (``runner.run_case``): ``track`` only
+    for a model with the F-rail, ``irregularity`` only for a case with ``irregularity_seed``."""
+    from ..structure.bridge import read_sections
+
     sections = variant_sections(config, variants, case["model"])
-    del sections["base"]
+    if "track" not in read_sections(sections.pop("base")):
+        del sections["track"]  # a model without F-rail reads no track section
     sections["simulation"] = config["simulation"]
     if case.get("irregularity_seed") is not None:
         sections["irregularity"] = config["irregularity"]

@@ -20,12 +20,11 @@ def compare_stage(
     prominence: float,
     csv: str | Path,
     identified: dict[str, Any] | None = None,
-    bands: str | Path | None = None,
 ) -> None:
     """results/paper/comparison.csv: every reported value against ours on the default set and,
     with ``identified`` ({"local": json, "cases": {key: json}}), on the identified set
-    (columns ``identified``, ``rel_error_identified``, ``status_identified``); with ``bands``
-    (results/uq/bands.csv) the 5-95 % band over the unknowns (``p05``, ``p95``, ``inside``)."""
+    (columns ``identified``, ``rel_error_identified``, ``status_identified``). The 5-95 % bands
+    over the unknowns are the UQ's own file (results/uq/bands.csv), not columns here."""
     import yaml
 
     facts = yaml.safe_load(Path(reported).read_text())
@@ -52,8 +51,4 @@ def compare_stage(
             int((other["status"] == "match").sum()),
             len(other),
         )
-    if bands:
-        band = io.load_table(bands).set_index("id")
-        for col in ("p05", "p95", "inside"):
-            table[col] = table["id"].map(band[col])
     io.save_table(csv, table)

@@ -26,6 +26,13 @@ accelerations are downward positive. This file is written by rule `outputs` from
   `maglev_bridge.pipeline.io.load_npz`.
 * `modal/{model}.npz`: the modal basis (`freq` [Hz], mass-normalised shapes at the girder and
   rail nodes, `kind`, `wavelength` [m], the mesh).
+* `config/resolved.yaml`: the merged config this DAG ran (every `--configfile` and `--config`
+  applied), with `overrides`: each leaf that differs from `workflow/config/config.yaml`.
+* `paper/values.json`: the derived numbers the paper's prose quotes (resonance speed, spectral
+  lines of the identified run); `paper/quick/paper.html`: the paper without the UQ.
+* `provenance/<rule>/<wildcards>.json`: one manifest per job: its fingerprint (its params and
+  its inputs' fingerprints, chained), its params, and each output's size and SHA-256. A job
+  refuses an input whose manifest or bytes are not the ones its fingerprint expects.
 * `figures/`, `paper/paper.html`, `report.html` (Snakemake's report, `make report`), `logs/`,
   `benchmarks/` (Snakemake benchmark files: wall time and memory per job).
 """

@@ -31,6 +31,12 @@ from .description import Beds, Cross, Line, Structure, Support, mesh
 from .elements import Section
 
 MODELS = ("A", "B")
+WITH_TRACK = ("A",)  # the models whose structure carries the F-rail (and reads section track)
+
+
+def read_sections(model: str) -> tuple[str, ...]:
+    """The config sections ``describe`` reads for ``model``."""
+    return ("bridge", "track") if model in WITH_TRACK else ("bridge",)
 
 
 def _grid(start: float, stop: float, dx: float, what: str) -> np.ndarray:
@@ -202,7 +208,7 @@ def describe(bridge: dict[str, Any], track: dict[str, Any], model: str) -> Struc
     dia = diaphragm_section(bridge)
     crosses = [Cross(float(x), (0, 1), y_d, dia) for x in bridge["diaphragm"]["x"]]
     beds = []
-    if model == "A":
+    if model in WITH_TRACK:
         x0, x1 = track["rail_x"]
         if track.get("rail_ends", "free") == "continuous":  # on over rigid approach beds
             x0, x1 = x0 - track["approach_length"], x1 + track["approach_length"]
