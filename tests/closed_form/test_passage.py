@@ -14,6 +14,22 @@ def test_windows_tile_the_passage():
     assert w == {"entering": (0.0, SPAN), "covering": (SPAN, LENGTH), "leaving": (LENGTH, 73.0)}
 
 
+@pytest.mark.parametrize("structure", [75.0, LENGTH, 200.0])
+def test_windows_of_a_structure_as_long_as_or_longer_than_the_train(structure):
+    """A 48 m train on a 75 m viaduct: it enters over its own length, lies wholly on the
+    structure until the nose reaches the far end, then leaves; no window is reversed."""
+    w = nose_windows(structure, LENGTH)
+    assert w == {
+        "entering": (0.0, LENGTH),
+        "covering": (LENGTH, structure),
+        "leaving": (structure, structure + LENGTH),
+    }
+    nose = np.linspace(-1.0, structure + LENGTH + 1.0, 20001)
+    m = phase_masks(nose, structure, LENGTH)
+    inside = (nose > 0) & (nose <= structure + LENGTH)
+    assert ((m["entering"].astype(int) + m["covering"] + m["leaving"]) == inside).all()
+
+
 def test_masks_at_and_beyond_the_ends():
     """A sample belongs to at most one phase; the ends go to the phase they close (nose at 0:
     none; at the span: entering; at L + span: leaving; beyond: none)."""

@@ -4,6 +4,7 @@ Each run happens in a scratch copy of the workflow (Snakefile, workflow/, paper/
 so results/ of the checkout is never touched.
 """
 
+import os
 import re
 import shutil
 import subprocess
@@ -118,17 +119,19 @@ def test_bad_identification_input_is_refused_before_any_job(workdir, text, key):
 def readme_walkthrough() -> list[tuple[str, str]]:
     """(language, code) of the fenced blocks of the README's study walk-through."""
     text = (ROOT / "README.md").read_text()
-    start = text.index("**Walk-through: a Rayleigh-damping study")
-    section = text[start : text.index("The three studies that ship:", start)]
+    start = text.index("## Adding a study")
+    section = text[start : text.index("\n## ", start + 3)]
     return re.findall(r"```(\w+)\n(.*?)```", section, flags=re.S)
 
 
 def test_readme_study_walkthrough(tmp_path):
     """README 'Adding a study', block by block: the config file, the new rule file under
-    workflow/rules/, its include line in the Snakefile; the table has one row per case, the
-    damping really reaches the runs, and the figure is drawn."""
-    (config_yaml, variants), (_, rules), (_, include) = readme_walkthrough()
+    workflow/rules/, its include line in the Snakefile, and the command as written (on the
+    default config); the table has one row per case, the damping really reaches the runs, and
+    the figure is drawn."""
+    (config_yaml, variants), (_, rules), (_, include), (sh, command) = readme_walkthrough()
     assert config_yaml == "yaml" and include.strip() == 'include: "workflow/rules/damping.smk"'
+    assert sh == "sh" and command.startswith("snakemake ")
     shutil.copy(ROOT / "Snakefile", tmp_path / "Snakefile")
     for name in ("paper", "src"):
         (tmp_path / name).symlink_to(ROOT / name)
@@ -142,8 +145,11 @@ def test_readme_study_walkthrough(tmp_path):
     (tmp_path / "workflow/rules/damping.smk").write_text(rules)
     with open(tmp_path / "Snakefile", "a") as snakefile:
         snakefile.write("\n" + include)
-    figure = "results/figures/study_damping.png"
-    run = snakemake(tmp_path, figure, "--configfile", "workflow/config/smoke.yaml", "damping.yaml")
+    bin_dir = str(Path(sys.executable).parent)
+    run = subprocess.run(
+        command.strip(), shell=True, cwd=tmp_path, capture_output=True, text=True, timeout=900,
+        env={**os.environ, "PATH": f"{bin_dir}:{os.environ['PATH']}"},
+    )  # fmt: skip
     assert run.returncode == 0, run.stderr[-3000:]
     import pandas as pd
 
@@ -151,4 +157,4 @@ def test_readme_study_walkthrough(tmp_path):
     assert list(table.index) == ["A_100", "A_z3_100", "A_z4_100"]
     acc = table["rail_acc80_max"]
     assert acc["A_100"] > acc["A_z3_100"] > acc["A_z4_100"]  # more damping, less resonance
-    assert (tmp_path / figure).stat().st_size > 10_000
+    assert (tmp_path / "results/figures/study_damping.png").stat().st_size > 10_000

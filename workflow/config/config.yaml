@@ -90,7 +90,7 @@ simulation:
   dt: 1.25e-4                   # s; inferred: convergence study (README): halving it moves the 80 Hz peaks < 1 %; 5e-4 is off 7 % (bridge A)
   newmark: {beta: 0.25, gamma: 0.5}   # -; published: seed (Newmark-beta); average acceleration assumed
   approach: 0.5                 # m; assumed: the nose starts this far before the span, levitating at rest
-  free_vibration: 1.0           # s; assumed: at least 1 s of free vibration after the tail leaves (issue 3)
+  free_vibration: 1.0           # s; assumed: at least 1 s of free vibration after the tail leaves (the record ends at rest)
   tolerance: 1.0e-7             # -; assumed: force iteration stops at max|df| < tol * f0 (1.6 mN); 1e-9 changes no digit
   max_iterations: 30            # -; assumed: a step that needs more stops the run with an error
   gap_limits: [0.002, 0.016]    # m; assumed: a gap outside this range means lost levitation: stop
@@ -115,10 +115,10 @@ irregularity:                   # random guideway profile for cases with irregul
 
 studies:                        # each study: one entry here + one rule (README "Adding a study")
   speed_sweep:
-    models: [A, B]              # assumed: issue 5
-    speeds_kmh: {start: 40.0, stop: 160.0, step: 10.0}   # km/h; assumed: issue 5
+    models: [A, B]              # assumed: both models
+    speeds_kmh: {start: 40.0, stop: 160.0, step: 10.0}   # km/h; assumed: LMS operating range around the paper's 100 km/h
   irregularity:
-    models: [A, B]              # assumed: issue 5
+    models: [A, B]              # assumed: both models
     speed_kmh: 100.0            # km/h; published: the paper's speed
     seeds: [1, 2, 3, 4, 5]      # -; assumed: five profiles give the spread
   track_parameters:
@@ -180,7 +180,7 @@ identification:                 # the paper's unknowns, fitted to named reported
     observer_omega: 1137.0      # rad/s; identified: rule identify (181 Hz)
 
 uq:                             # global sensitivity over the identification's unknowns and ranges (maglev_bridge.analysis.uq, SALib)
-  base_samples: 32              # -; assumed: Saltelli N; N (D + 2) = 256 samples, each one coupled run per model (issue 8: >= 256 per model)
+  base_samples: 32              # -; assumed: Saltelli N; N (D + 2) = 256 samples, each one coupled run per model
   batches: 8                    # -; assumed: UQ jobs (each runs its share of samples in one process)
   seed: 7                       # -; assumed: seed of the scrambled Sobol' sequence and the bootstrap
 

@@ -258,6 +258,7 @@ def final_targets():
         "results/tables/table1.csv",
         "results/paper/comparison.csv",
         "results/paper/paper.html",
+        "results/paper/quick/paper.html",
         "results/README.md",
         *study_targets(),
         *identification_targets(),

@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 
-Results = dict[str, Any]  # modal, A, B, local, L7.2, L6.0, L4.2 (see stages.compare)
+Results = dict[str, Any]  # modal, A, B, local, L7.2, L6.0, L4.2 (see pipeline.compare)
 UNIT_SCALE = {"mm": 1e3, "%": 100.0, "Hz": 1.0, "m/s^2": 1.0, None: 1.0}
 
 

@@ -172,7 +172,7 @@ def worsening(
 ) -> float:
     """Sum over the validation rows (every row the two runs give, except the fit rows) of the
     squared growth of their error beyond the default set's: the identification may not make
-    a validation row worse (issue 8), it may leave it or improve it for free."""
+    a validation row worse, it may leave it or improve it for free."""
     if not values.get("stable"):
         return float("inf")
     total = 0.0

@@ -1,6 +1,6 @@
 """The causal analysis of Figs. 14-15: what single local F-rail modes contribute to a full run.
 
-For a wavelength lambda the local mode pair (up/down-track combinations, ``modal.select_modes``)
+For a wavelength lambda the local mode pair (up/down-track combinations, ``classify.select_modes``)
 contributes a_lambda(t) = -sum_pair phi_rail(mid) q''_m(t) to the mid-span F-rail acceleration
 (downward positive). The generalised load of a mode is Q_m(t) = -sum_j phi_bar_m(x_j(t)) f_j(t)
 (eq. 7's right-hand side), evaluated from the run's forces and magnet positions. When the uniform

@@ -1,8 +1,10 @@
 """The three phases of a passage: the train entering, covering and leaving the span.
 
-With the nose at x (the running direction), the train enters while 0 < x <= span, covers the
-span while span < x <= L (the train length L exceeds the span here) and leaves while
-L < x <= L + span. Masks select samples of a history; windows give the times for shading.
+With the nose at x (the running direction) and a train of length L: the train enters while
+0 < x <= min(span, L), is in its middle phase, *covering*, while min(span, L) < x <= max(span, L)
+(a train longer than the span covers all of it; a shorter one lies wholly on the span), and
+leaves while max(span, L) < x <= L + span. Masks select samples of a history; windows give the
+times for shading.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ PHASES = ("entering", "covering", "leaving")
 
 def nose_windows(span: float, train_length: float) -> dict[str, tuple[float, float]]:
     """Nose positions [m] at which each phase starts and ends."""
-    edges = (0.0, span, train_length, train_length + span)
+    edges = (0.0, min(span, train_length), max(span, train_length), train_length + span)
     return {p: (edges[k], edges[k + 1]) for k, p in enumerate(PHASES)}
 
 

@@ -1,7 +1,7 @@
 """Coupled maglev train - track - bridge integration (eq. 9), incremental-iterative Newmark-beta.
 
 Bridge (eq. 7): q'' + C q' + diag(omega^2) q = -sum_j phi_bar(x_j) f_j, with mass-normalised
-modes seen by each magnet (``modal.shape_table``: averaged over the magnet, or at its centre
+modes seen by each magnet (``shapes.shape_table``: averaged over the magnet, or at its centre
 for the point-load model) and C = diag(2 zeta_n omega_n) (Rayleigh, eq. 8a) plus the fastener
 dashpots projected into the modes, Phi_f^T C_f Phi_f (full, non-proportional). Train
 (eqs. 1-2): ``train.Train``. Gap c_j = c0 + w(x_j) - z_magnet,j, where w is the rail (model A)
@@ -31,7 +31,7 @@ from ..vehicle.train import Train
 from . import timestep
 from .kernel import advance
 from .newmark import Newmark
-from .state import NO_CONVERGENCE, OK, Chunk, History, Model, State
+from .state import NO_CONVERGENCE, OK, Chunk, Gains, History, Model, State
 
 log = logging.getLogger("maglev_bridge")
 
@@ -67,7 +67,7 @@ def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[st
         force_to_acc=np.ascontiguousarray(train.B.T @ vehicle.inverse.T),
         offsets=train.point_offsets,
         f0=train.static_force,
-        gains=np.array([ctrl.i0, ctrl.kp, ctrl.kv, ctrl.ka, ctrl.ki, ctrl.k_m, ctrl.c0]),
+        gains=Gains(ctrl.i0, ctrl.kp, ctrl.kv, ctrl.ka, ctrl.ki, ctrl.k_m, ctrl.c0),
         P_obs=P_obs,
         Q_obs=Q_obs,
         tol=sim["tolerance"] * train.static_force,
@@ -81,13 +81,14 @@ def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[st
 def rest_state(n_q: int, train: Train, ctrl: Controller) -> State:
     """Levitating at rest at the rated gap on a rigid guideway, the bridge at rest."""
     n_mod, n_pts, f0 = train.n_modules, train.n_points, train.static_force
+    module = (n_mod, train.K.shape[0])  # the module DOFs (bounce, frame bounce, pitch)
     return State(
         q=np.zeros(n_q),
         qd=np.zeros(n_q),
         qdd=np.zeros(n_q),
-        u=np.zeros((n_mod, 3)),
-        ud=np.zeros((n_mod, 3)),
-        udd=np.zeros((n_mod, 3)),
+        u=np.zeros(module),
+        ud=np.zeros(module),
+        udd=np.zeros(module),
         force=np.full(n_pts, f0),
         force_prev=np.full(n_pts, f0),
         gap=np.full(n_pts, ctrl.c0),

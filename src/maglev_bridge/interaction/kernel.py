@@ -20,13 +20,15 @@ from numba import njit
 
 from ..vehicle.control import coil_current, observer_free, observer_update
 from ..vehicle.magnet import magnet_force
+from ..vehicle.train import N_DOF, POINTS_PER_MODULE
 from .newmark import correct_into, free_acceleration_into, predict_into
 from .record import flush, row_buffers, store
-from .state import GAP_OUT_OF_RANGE, NO_CONVERGENCE, OK
+from .state import GAP_OUT_OF_RANGE, NO_CONVERGENCE, OK, PointLaw
 
 # rows of the step's buffers: ``free_q`` (modes), ``free_u`` (modules), ``w`` (force points)
 PRED, PRED_RATE, FREE_ACC, FREE_DISP = 0, 1, 2, 3
 GAP, ACC, INTEGRAL, CURRENT, FORCE = 0, 1, 2, 3, 4
+FREE_ROWS, W_ROWS = FREE_DISP + 1, FORCE + 1
 
 
 @njit(cache=True, inline="always")
@@ -95,36 +97,36 @@ def free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, fre
     predict_into(u, ud, udd, dt, beta, gamma, up, udp)
     free_acceleration_into(vehicle[0], vehicle[1], vehicle[2], up, udp, udd_free)
     for mod in range(up.shape[0]):
-        for d in range(3):
+        for d in range(N_DOF):
             free_u[FREE_DISP, mod, d] = up[mod, d] + bdt2 * udd_free[mod, d]
 
 
 @njit(cache=True, inline="always")
-def point_constants(model):
-    """The scalars of the force-point law in one flat array for the innermost loop: beta dt^2,
-    dt / 2, the gains i0, kp, kv, ka, ki, k_m, c0, the observer's Q row of v_hat, the four
-    point offsets, f0."""
-    out = np.empty(16)
-    out[0], out[1] = model.beta * model.dt**2, 0.5 * model.dt
-    out[2:9] = model.gains
-    out[9:11] = model.Q_obs[1]
-    out[11:15] = model.offsets
-    out[15] = model.f0
-    return out
+def point_law(model):
+    """The scalars of the force-point law for the innermost loop (``state.PointLaw``)."""
+    return PointLaw(
+        model.beta * model.dt**2,
+        0.5 * model.dt,
+        model.gains,
+        model.Q_obs[1, 0],
+        model.Q_obs[1, 1],
+        model.f0,
+    )
 
 
 @njit(cache=True, inline="always")
-def evaluate(c, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
+def evaluate(law, offsets, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
     """One fixed-point evaluation: gaps from the line displacement at the points (``line``,
     from the trial modal displacements) and the module motions (free part plus ``acc_f``, the
     accelerations of the trial forces), then per force point the observer, the current
-    (eq. 3) and the force (eq. 6); fills the rows of ``w``. Returns max |df|."""
-    bdt2, half_dt, i0, kp, kv, ka, ki, km, c0 = c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8]
-    q_obs = (c[9], c[10])
+    (eq. 3) and the force (eq. 6); fills the rows of ``w``. Returns max |df|. ``offsets``: the
+    force points of a module from its centre."""
+    bdt2, half_dt, g = law.bdt2, law.half_dt, law.gains
+    q_obs, c0 = (law.q_gap, law.q_acc), g.c0
     err = 0.0
     for j in range(len(guess)):
-        mod, p = j // 4, j % 4
-        xo = c[11 + p]
+        mod, p = j // POINTS_PER_MODULE, j % POINTS_PER_MODULE
+        xo = offsets[p]
         am_f = acc_f[mod, 1] + acc_f[mod, 2] * xo
         am = free_u[FREE_ACC, mod, 1] + free_u[FREE_ACC, mod, 2] * xo + am_f
         zm = free_u[FREE_DISP, mod, 1] + free_u[FREE_DISP, mod, 2] * xo + bdt2 * am_f
@@ -132,9 +134,9 @@ def evaluate(c, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess,
         w[GAP, j], w[ACC, j] = gap, -am
         v_hat = observer_update(q_obs, obs_v[j], gap, -am)
         integral = integral_old[j] + half_dt * (gap_old[j] - c0 + gap - c0)
-        current = coil_current(gap, v_hat, -am, integral, i0, kp, kv, ka, ki, c0)
+        current = coil_current(gap, v_hat, -am, integral, g.i0, g.kp, g.kv, g.ka, g.ki, c0)
         w[INTEGRAL, j], w[CURRENT, j] = integral, current
-        w[FORCE, j] = magnet_force(current, gap, km)
+        w[FORCE, j] = magnet_force(current, gap, g.k_m)
         err = max(err, abs(w[FORCE, j] - guess[j]))
     return err
 
@@ -142,15 +144,15 @@ def evaluate(c, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess,
 @njit(cache=True, inline="always")
 def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr, s, bufs):
     """Fixed-point iteration of the step's forces from the extrapolated guess in ``bufs``
-    (guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, consts): each round the modal load
+    (guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, offsets): each round the modal load
     Pf = P^T f, the trial modal displacements, the module accelerations and the line
     displacement at the active points, then ``evaluate``. The converged forces stay in the
     guess, their Pf (and inv_q Pf in inv_pf when the damping is full) in the buffers.
     ``shapes``: P, PT and the active points; ``s``: the state's gap and gap integral.
     Returns (status, iterations, err)."""
-    guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, c = bufs
+    guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, offsets = bufs
     (P, PT, on), (s_gap, s_int) = shapes, s
-    bdt2, f0, inv_d, inv_q = c[0], c[15], lin[0], lin[3]
+    bdt2, f0, inv_d, inv_q = law.bdt2, law.f0, lin[0], lin[3]
     proportional, tol, max_iterations = limits
     err = 0.0
     for it in range(1, max_iterations + 1):
@@ -162,13 +164,13 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
             np.dot(inv_q, Pf, inv_pf)  # kept for ``accept``
             q_new[:] = free_q[FREE_DISP] - bdt2 * inv_pf
         for mod in range(acc_f.shape[0]):
-            for d in range(3):
+            for d in range(N_DOF):
                 acc_d = 0.0
-                for p in range(4):
-                    acc_d += (guess[4 * mod + p] - f0) * f_to_acc[p, d]
+                for p in range(POINTS_PER_MODULE):
+                    acc_d += (guess[POINTS_PER_MODULE * mod + p] - f0) * f_to_acc[p, d]
                 acc_f[mod, d] = acc_d
         line_displacement(PT, on, n_on, q_new, w_on, line)
-        err = evaluate(c, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
+        err = evaluate(law, offsets, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
         if err < tol:
             return OK, it, err
         guess[:] = w[FORCE]
@@ -192,7 +194,7 @@ def accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs_free, guess
         qdd[:] = free_q[FREE_ACC] - load
     correct_into(free_q[PRED], free_q[PRED_RATE], qdd, dt, beta, gamma, q, qd)
     for mod in range(acc_f.shape[0]):
-        for d in range(3):
+        for d in range(N_DOF):
             udd[mod, d] = free_u[FREE_ACC, mod, d] + acc_f[mod, d]
     correct_into(free_u[PRED], free_u[PRED_RATE], udd, dt, beta, gamma, u, ud)
     q_c, q_v = Q_obs[0], Q_obs[1]
@@ -210,10 +212,12 @@ def advance(n0, n1, chunk, model, s, h):
     active, rows, weights, profile = chunk.active, chunk.rows, chunk.weights, chunk.profile
     n_pts, n_q, n_mod, table, stride = len(force), len(q), len(u), model.table, model.stride
     P, PT, on = np.empty((n_pts, n_q)), np.empty((n_q, n_pts)), np.empty(n_pts, dtype=np.int64)
-    free_q, free_u, obs = np.empty((4, n_q)), np.empty((4, n_mod, 3)), np.empty((2, n_pts))
-    guess, Pf, w, acc_f = np.empty(n_pts), np.empty(n_q), np.empty((5, n_pts)), np.empty((n_mod, 3))
+    free_q, free_u = np.empty((FREE_ROWS, n_q)), np.empty((FREE_ROWS, n_mod, N_DOF))
+    guess, Pf, w = np.empty(n_pts), np.empty(n_q), np.empty((W_ROWS, n_pts))
+    acc_f = np.empty((n_mod, N_DOF))
     inv_pf, trial, line = np.empty(n_q), np.empty(n_q), (np.empty(n_pts), np.empty(n_pts))
-    bufs = (guess, Pf, inv_pf, trial, *line, acc_f, w, point_constants(model))
+    obs = np.empty((2, n_pts))  # the observer's free part: gap estimate, v_hat
+    bufs = (guess, Pf, inv_pf, trial, *line, acc_f, w, point_law(model), model.offsets)
     newmark, proportional = (model.dt, model.beta, model.gamma), model.proportional
     lin = (model.inv_q_diag, model.damping_q_diag, model.stiffness_q, model.inv_q, model.damping_q)
     vehicle = (model.damping_v, model.stiffness_v, model.inv_v)

@@ -48,22 +48,23 @@ def correct_into(u_pred, v_pred, a, dt: float, beta: float, gamma: float, u, v) 
 
 @njit(cache=True, fastmath={"contract"})
 def free_acceleration_into(C, K, inv, u_pred, v_pred, out) -> None:
-    """``solve`` without force for every row of a batch sharing 3x3 blocks:
+    """``solve`` without force for every row of a batch sharing n x n blocks (n DOFs a row):
     out[r] = -inv (C v_pred[r] + K u_pred[r]). Each product is summed in index order with fused
     multiply-adds, which is the rounding of the BLAS products ``solve`` makes (numba and numpy
     call BLAS for ``@``), so the coupled loop gets ``solve``'s numbers without a BLAS call."""
-    rhs = np.empty(3)
+    n = C.shape[0]
+    rhs = np.empty(n)
     for r in range(u_pred.shape[0]):
-        for d in range(3):
+        for d in range(n):
             damping, stiffness = 0.0, 0.0
-            for k in range(3):
+            for k in range(n):
                 damping += v_pred[r, k] * C[d, k]
-            for k in range(3):
+            for k in range(n):
                 stiffness += u_pred[r, k] * K[d, k]
             rhs[d] = damping + stiffness
-        for d in range(3):
+        for d in range(n):
             acc = 0.0
-            for k in range(3):
+            for k in range(n):
                 acc += rhs[k] * inv[d, k]
             out[r, d] = -acc
 

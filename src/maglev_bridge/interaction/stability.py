@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..vehicle.control import Controller
-from ..vehicle.train import Train
+from ..vehicle.train import POINTS_PER_MODULE, Train
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ def state_matrix(
     n_mod, n_pts = train.n_modules, train.n_points
     n_q = 0 if P is None else P.shape[1]
     P = np.zeros((n_pts, 0)) if P is None else P
-    Em = np.column_stack([np.zeros(4), np.ones(4), train.point_offsets])  # (4, 3)
+    Em = train.B.T  # (points per module, module DOFs): where a point moves with the module
     E = np.kron(np.eye(n_mod), Em)
     G = np.hstack([P, -E])
     Ea = np.hstack([np.zeros((n_pts, n_q)), E])
@@ -116,7 +116,7 @@ def coupled_poles(
     lam = []
     if P is not None:  # the modes with the modules on the structure (perhaps none)
         on_structure = replace(train, module_offsets=train.module_offsets[on])
-        A = state_matrix(on_structure, ctrl, P[np.repeat(on, 4)], omega, damping)
+        A = state_matrix(on_structure, ctrl, P[np.repeat(on, POINTS_PER_MODULE)], omega, damping)
         lam.append(np.linalg.eigvals(A))
     if not on.all():  # every module off the structure has the poles of this one
         one = replace(train, module_offsets=train.module_offsets[:1])

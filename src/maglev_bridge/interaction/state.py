@@ -27,6 +27,30 @@ class State(NamedTuple):
     integral: np.ndarray  # (n_points,) time integral of the gap error [m s]
 
 
+class Gains(NamedTuple):
+    """The constants of one force point's law (eqs. 3 and 6), SI: rated current, the gap,
+    velocity, acceleration and integral gains, the magnet constant k_m and the rated gap."""
+
+    i0: float
+    kp: float
+    kv: float
+    ka: float
+    ki: float
+    k_m: float
+    c0: float
+
+
+class PointLaw(NamedTuple):
+    """The scalars the innermost loop (``kernel.evaluate``) reads, derived from ``Model``."""
+
+    bdt2: float  # beta dt^2 [s^2]
+    half_dt: float  # dt / 2 [s]
+    gains: Gains
+    q_gap: float  # the observer's Q row of v_hat: gap coefficient
+    q_acc: float  # and acceleration coefficient
+    f0: float  # static force per point [N]
+
+
 class Model(NamedTuple):
     """Everything the loop needs that does not change from step to step (SI)."""
 
@@ -43,10 +67,10 @@ class Model(NamedTuple):
     inv_v: np.ndarray  # (3, 3) train module effective-mass inverse
     damping_v: np.ndarray  # (3, 3)
     stiffness_v: np.ndarray  # (3, 3)
-    force_to_acc: np.ndarray  # (4, 3) module accelerations per unit point force
-    offsets: np.ndarray  # (4,) force points from the module centre [m]
+    force_to_acc: np.ndarray  # (points per module, module DOFs) accelerations per unit force
+    offsets: np.ndarray  # (points per module,) force points from the module centre [m]
     f0: float  # static force per point [N]
-    gains: np.ndarray  # i0, kp, kv, ka, ki, k_m, c0
+    gains: Gains
     P_obs: np.ndarray  # (2, 2) trapezoidal observer step
     Q_obs: np.ndarray  # (2, 2)
     tol: float  # force tolerance [N]

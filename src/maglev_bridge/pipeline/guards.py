@@ -39,7 +39,7 @@ def _where(config: dict[str, Any], variant: str, section: str, key: str) -> str:
 
 
 def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
-    """Span-dependent geometry of every variant (``fe.bridge.geometry_problems``)."""
+    """Span-dependent geometry of every variant (``structure.bridge.geometry_problems``)."""
     out = []
     for name in variants:
         s = variant_sections(config, variants, name)

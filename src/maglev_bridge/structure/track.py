@@ -32,7 +32,7 @@ class ModalTrack:
     omega: np.ndarray  # (n_modes,) [rad/s]
     zeta: np.ndarray  # (n_modes,) Rayleigh damping ratios
     damping: np.ndarray  # (n_modes, n_modes) modal damping matrix [1/s], Rayleigh + fasteners
-    table: np.ndarray  # (n_rows, n_modes) shapes the magnets see (``modal.shape_table``)
+    table: np.ndarray  # (n_rows, n_modes) shapes the magnets see (``shapes.shape_table``)
     x_first: float  # x of table row 0 [m]
     step: float  # table step [m]
     outputs: dict[str, np.ndarray]  # name -> (n_modes,) shape at an output point

@@ -21,17 +21,20 @@ from typing import Any
 import numpy as np
 
 G_ACC = 9.81  # m/s^2
+MODULE_DOFS = ("Z_c", "Z_s", "theta_s")  # car-body share, frame pair bounce, frame pair pitch
+N_DOF = len(MODULE_DOFS)
+POINTS_PER_MODULE = 4  # published: "four pairs of electromagnets per frame pair"
 
 
 @dataclass(frozen=True)
 class Train:
     """Module matrices and geometry (SI)."""
 
-    M: np.ndarray  # (3, 3) module mass
-    C: np.ndarray  # (3, 3) module damping
-    K: np.ndarray  # (3, 3) module stiffness
-    B: np.ndarray  # (3, 4) force points -> generalised module forces
-    point_offsets: np.ndarray  # (4,) force-point x relative to the module centre [m]
+    M: np.ndarray  # (N_DOF, N_DOF) module mass
+    C: np.ndarray  # (N_DOF, N_DOF) module damping
+    K: np.ndarray  # (N_DOF, N_DOF) module stiffness
+    B: np.ndarray  # (N_DOF, POINTS_PER_MODULE) force points -> generalised module forces
+    point_offsets: np.ndarray  # (POINTS_PER_MODULE,) force-point x from the module centre [m]
     module_offsets: np.ndarray  # (n_module,) module centre x behind the train's nose [m]
     module_pitch: float  # [m]
     magnet_length: float  # [m]
@@ -43,7 +46,7 @@ class Train:
 
     @property
     def n_points(self) -> int:
-        return 4 * self.n_modules
+        return POINTS_PER_MODULE * self.n_modules
 
     @property
     def length(self) -> float:
@@ -51,7 +54,7 @@ class Train:
         return self.n_modules * self.module_pitch
 
     def point_x(self, nose_x: float) -> np.ndarray:
-        """x of every force point, module-major (n_module * 4,), for the nose at ``nose_x``."""
+        """x of every force point, module-major (n_points,), for the nose at ``nose_x``."""
         return (nose_x + self.module_offsets[:, None] + self.point_offsets[None, :]).ravel()
 
 
@@ -59,19 +62,20 @@ def build_train(train: dict[str, Any]) -> Train:
     """Train from the config section ``train``."""
     d, ls, pitch = train["d_s"], train["l_s"], train["module_pitch"]
     x_springs = np.array([-d, d])
-    x_points = (np.arange(1, 5) - 2.5) * ls
-    a = np.column_stack([np.ones(2), -np.ones(2), -x_springs])  # (2 springs, 3 DOF)
+    n = POINTS_PER_MODULE
+    x_points = (np.arange(1, n + 1) - (n + 1) / 2) * ls
+    a = np.column_stack([np.ones(2), -np.ones(2), -x_springs])  # (2 springs, N_DOF)
     n_modules = train["n_vehicles"] * train["modules_per_vehicle"]
-    if 4 * ls > pitch + 1e-12:
-        raise ValueError(f"train.l_s: four magnets of {ls} m exceed the module pitch {pitch} m")
+    if n * ls > pitch + 1e-12:
+        raise ValueError(f"train.l_s: {n} magnets of {ls} m exceed the module pitch {pitch} m")
     return Train(
         M=np.diag([train["M_cb"], train["M_sb"], train["J_sb"]]),
         C=train["C_b"] * a.T @ a,
         K=train["K_b"] * a.T @ a,
-        B=np.vstack([np.zeros(4), np.ones(4), x_points]),
+        B=np.vstack([np.zeros(n), np.ones(n), x_points]),
         point_offsets=x_points,
         module_offsets=-(np.arange(n_modules) + 0.5) * pitch,
         module_pitch=pitch,
         magnet_length=ls,
-        static_force=(train["M_cb"] + train["M_sb"]) * G_ACC / 4,
+        static_force=(train["M_cb"] + train["M_sb"]) * G_ACC / n,
     )

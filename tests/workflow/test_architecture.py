@@ -1,0 +1,49 @@
+"""The floors of the package (README "Layout"): a module imports only its own floor and the
+ones below it, read from the source (``provenance.imported_modules``, imports inside functions
+included)."""
+
+from pathlib import Path
+
+from maglev_bridge.pipeline.provenance import imported_modules
+
+SRC = Path(__file__).resolve().parents[2] / "src"
+FLOORS = ("structure", "vehicle", "interaction", "analysis", "report", "pipeline")  # lowest first
+
+
+def upward_imports(src: Path) -> list[str]:
+    """'module -> imported' for every import of a higher floor under ``src``/maglev_bridge."""
+    out = []
+    for path in sorted((src / "maglev_bridge").rglob("*.py")):
+        parts = path.relative_to(src / "maglev_bridge").parts
+        if len(parts) < 2:
+            continue
+        own = FLOORS.index(parts[0])
+        for module in sorted(imported_modules(path, src)):
+            floor = module.split(".")[1] if "." in module else ""
+            if floor in FLOORS and FLOORS.index(floor) > own:
+                out.append(f"{'/'.join(parts)} -> {module}")
+    return out
+
+
+def test_every_subpackage_is_a_floor():
+    found = {p.name for p in (SRC / "maglev_bridge").iterdir() if (p / "__init__.py").exists()}
+    assert found == set(FLOORS)
+
+
+def test_no_module_imports_a_higher_floor():
+    assert upward_imports(SRC) == []
+
+
+def test_an_upward_import_is_found(tmp_path):
+    for floor in ("structure", "pipeline"):
+        (tmp_path / "maglev_bridge" / floor).mkdir(parents=True)
+        (tmp_path / "maglev_bridge" / floor / "__init__.py").write_text("")
+    (tmp_path / "maglev_bridge" / "__init__.py").write_text("")
+    (tmp_path / "maglev_bridge/pipeline/io.py").write_text("")
+    (tmp_path / "maglev_bridge/structure/beam.py").write_text(
+        "def f():\n    from ..pipeline import io\n"
+    )
+    assert upward_imports(tmp_path) == [
+        "structure/beam.py -> maglev_bridge.pipeline",
+        "structure/beam.py -> maglev_bridge.pipeline.io",
+    ]
