@@ -19,11 +19,12 @@ import pytest
 
 from conftest import ROOT, SMOKE, SMOKE_TARGETS, snakemake_in
 
-TARGETS = [
+TARGETS = [  # the smoke targets, Table 1, two figures, and a job below the compiled kernel only
     *SMOKE_TARGETS,
     "results/tables/table1.csv",
     "results/figures/fig06_modal_distribution.png",
     "results/figures/fig07_deflections.png",
+    "results/identification/design/0.csv",
 ]
 
 
@@ -114,11 +115,14 @@ def test_a_code_change_reruns_exactly_the_rules_that_import_it(work, module):
 
 SMOKE_CASES = ("A_100", "A_100_L7.2", "B_100")
 A_CASES = ("A_100", "A_100_L7.2")
+DESIGN = "identification_design[batch=0]"  # sets every unknown per sample
 CHANGES = {  # an override -> the jobs that read the changed value (a hand-written spec)
     "bridge: {damping: {zeta: 0.03}}": {f"simulate[case={c}]" for c in SMOKE_CASES},
-    "track: {k_support: 8.0e+7}": {"modal[model=A]"} | {f"simulate[case={c}]" for c in A_CASES},
-    "electromagnet: {pole_area: 0.02}": {f"simulate[case={c}]" for c in SMOKE_CASES},
-    "metrics: {acc_bands: {local: [56.0, 75.0]}}": {f"metrics[case={c}]" for c in SMOKE_CASES},
+    "track: {k_support: 8.0e+7}": {"modal[model=A]", DESIGN}
+    | {f"simulate[case={c}]" for c in A_CASES},
+    "electromagnet: {pole_area: 0.02}": {DESIGN} | {f"simulate[case={c}]" for c in SMOKE_CASES},
+    "metrics: {acc_bands: {local: [56.0, 75.0]}}": {DESIGN}
+    | {f"metrics[case={c}]" for c in SMOKE_CASES},
     "modal: {fig06_f_max: 90.0}": {"fig06"},
 }
 

@@ -77,11 +77,19 @@ def _param(value):
 
 
 def job_params(rule_name, **params):
-    """A rule's params: each in canonical form, plus ``provenance``, the job's fingerprint and
-    the fingerprints its inputs must carry (``maglev_bridge.pipeline.provenance``)."""
+    """A rule's params: each in canonical form, plus ``fingerprint``, the job's fingerprint (a
+    rerun trigger: it changes with anything upstream), and ``provenance``, the fingerprint with
+    the ones its inputs must carry (``maglev_bridge.pipeline.provenance``; a param derived from
+    the input, so Snakemake neither compares nor prints it)."""
     PARAMS[rule_name] = params
+
+    def provenance(wildcards, input):  # noqa: ARG001 (``input`` marks the param derived)
+        return job_provenance(rule_name, tuple(sorted(wildcards.items())))
+
     return {key: _param(value) for key, value in params.items()} | {
-        "provenance": lambda w: job_provenance(rule_name, tuple(sorted(w.items())))
+        "fingerprint": lambda w: job_provenance(rule_name, tuple(sorted(w.items())))[
+            "fingerprint"],
+        "provenance": provenance,
     }
 
 
@@ -129,7 +137,11 @@ def job_provenance(rule_name, wildcard_items):
 
 ENV = "../envs/maglev.yaml"  # the software of every rule, for --use-conda (the venv otherwise)
 KERNEL = "results/logs/kernel/compiled.txt"  # written once the coupled loop is compiled
-CACHE_ONLY = {KERNEL}  # inputs that order jobs but carry no data: not in a fingerprint
+# Inputs that order jobs but carry no data: not in a fingerprint. The kernel reruns only when its
+# code or the types of its sections change, and then so does every job after it. (Not ancient():
+# Snakemake 9 skips the own inputs of a job below a rerun job whose inputs from it are all
+# ancient, so a code change of such a job went unseen.)
+CACHE_ONLY = {KERNEL}
 
 
 wildcard_constraints:

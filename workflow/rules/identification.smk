@@ -4,7 +4,9 @@
 # variants A_id / B_id, and tests check that it equals results/identification/identified.yaml.
 
 IDENT = config.get("identification", {})
-# what the identification reads: the physics and post-processing sections, not its own result
+# what the identification reads: the physics and post-processing sections, not its own result;
+# a design batch sets every unknown per sample (sampled_out), `identify` reads their config values
+# (the prior's centre, the default set's validation rows)
 IDENT_CONFIG = {k: v for k, v in config.items()
                 if k in ("bridge", "track", "train", "electromagnet", "controller", "simulation",
                          "metrics")}
@@ -19,13 +21,13 @@ rule identification_design:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
         reported="paper/reported.yaml",
-        kernel=ancient(KERNEL),
+        kernel=KERNEL,
         code=code("identification"),
     output:
         csv="results/identification/design/{batch}.csv",
         manifest=manifest("identification_design", "batch"),
     params:
-        **job_params("identification_design", config=IDENT_CONFIG),
+        **job_params("identification_design", config=sampled_out(IDENT_CONFIG)),
     resources:
         mem_mb=1500,
         runtime=30,
@@ -48,7 +50,7 @@ rule identify:
         reported="paper/reported.yaml",
         design=expand("results/identification/design/{batch}.csv",
                       batch=range(IDENT.get("batches", 1))),
-        kernel=ancient(KERNEL),
+        kernel=KERNEL,
         code=code("identification"),
     output:
         identified="results/identification/identified.yaml",
@@ -76,7 +78,7 @@ rule convergence:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
-        kernel=ancient(KERNEL),
+        kernel=KERNEL,
         code=code("convergence"),
     output:
         csv="results/studies/convergence.csv",

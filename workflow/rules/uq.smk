@@ -13,7 +13,7 @@ rule uq_batch:
     input:
         a="results/modal/A.npz",
         b="results/modal/B.npz",
-        kernel=ancient(KERNEL),
+        kernel=KERNEL,
         code=code("uq"),
     output:
         csv="results/uq/batches/{batch}.csv",

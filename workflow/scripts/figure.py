@@ -8,6 +8,6 @@ from maglev_bridge.pipeline.provenance import job
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):
     inputs = {k: v for k, v in sm.input.items() if k not in ("code", "style")}
-    params = {k: v for k, v in sm.params.items() if k != "provenance"}
+    params = {k: v for k, v in sm.params.items() if k not in ("provenance", "fingerprint")}
     name = params.pop("figure", sm.rule)
     figure_stage(name, inputs, params, sm.input.style, [sm.output.png, sm.output.pdf])

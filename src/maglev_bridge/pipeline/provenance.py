@@ -288,7 +288,7 @@ def job(sm: Any):
             check_inputs(provenance)
         yield
         if provenance is not None and "manifest" in sm.output.keys():
-            params = {k: v for k, v in sm.params.items() if k != "provenance"}
+            params = {k: v for k, v in sm.params.items() if k not in ("provenance", "fingerprint")}
             outputs = [o for name, o in sm.output.items() if name != "manifest"]
             write_manifest(
                 sm.output.manifest, sm.rule, dict(sm.wildcards.items()), params, provenance, outputs
