@@ -68,29 +68,32 @@ def _evaluate(value, wildcards):
     return prov.canonical(value(Wildcards(fromdict=wildcards)) if callable(value) else value)
 
 
-def _param(value):
-    """A declared param in canonical form (keys sorted), so Snakemake's params trigger sees a
-    value set to what it was as unchanged."""
+def _derived(value):
+    """A declared param as a function of (wildcards, input): Snakemake's params trigger skips
+    such derived params, so only the job's fingerprint (which digests their canonical form)
+    decides a rerun, and the job gets the value as declared (its key order kept)."""
     if callable(value):
-        return lambda w: prov.canonical(value(w))
-    return prov.canonical(value)
+        return lambda wildcards, input: value(wildcards)
+    return lambda wildcards, input: value
 
 
 def job_params(rule_name, **params):
-    """A rule's params: each in canonical form, plus ``fingerprint``, the job's fingerprint (a
-    rerun trigger: it changes with anything upstream), and ``provenance``, the fingerprint with
-    the ones its inputs must carry (``maglev_bridge.pipeline.provenance``; a param derived from
-    the input, so Snakemake neither compares nor prints it)."""
+    """A rule's params as declared, plus ``fingerprint``, the job's fingerprint: its params in
+    canonical form (keys sorted, floats as Python writes them) and its inputs' fingerprints,
+    digested (``maglev_bridge.pipeline.provenance``). The fingerprint is the one param Snakemake
+    compares, so a value set to what it was, or a merge that reorders keys, reruns nothing, and
+    anything upstream that changes reruns the job. ``provenance`` adds the fingerprints its
+    inputs must carry (checked by the job)."""
     PARAMS[rule_name] = params
 
-    def provenance(wildcards, input):  # noqa: ARG001 (``input`` marks the param derived)
+    def provenance(wildcards, input):
         return job_provenance(rule_name, tuple(sorted(wildcards.items())))
 
-    return {key: _param(value) for key, value in params.items()} | {
-        "fingerprint": lambda w: job_provenance(rule_name, tuple(sorted(w.items())))[
-            "fingerprint"],
-        "provenance": provenance,
-    }
+    def fingerprint(wildcards):
+        return job_provenance(rule_name, tuple(sorted(wildcards.items())))["fingerprint"]
+
+    out = {key: _derived(value) for key, value in params.items()}
+    return out | {"fingerprint": fingerprint, "provenance": provenance}
 
 
 def manifest(rule_name, *wildcards):

@@ -11,6 +11,9 @@ IDENT_CONFIG = {k: v for k, v in config.items()
                 if k in ("bridge", "track", "train", "electromagnet", "controller", "simulation",
                          "metrics")}
 IDENT_CONFIG["identification"] = {k: v for k, v in IDENT.items() if k != "identified"}
+# the unknowns' order is the design's (and the UQ's) dimension order: a fingerprint ignores key
+# order, so the order is a param of its own
+UNKNOWN_ORDER = list(IDENT.get("unknowns", {}))
 
 
 
@@ -27,7 +30,8 @@ rule identification_design:
         csv="results/identification/design/{batch}.csv",
         manifest=manifest("identification_design", "batch"),
     params:
-        **job_params("identification_design", config=sampled_out(IDENT_CONFIG)),
+        **job_params("identification_design", config=sampled_out(IDENT_CONFIG),
+                     unknown_order=UNKNOWN_ORDER),
     resources:
         mem_mb=1500,
         runtime=30,
@@ -59,7 +63,7 @@ rule identify:
         fit="results/identification/fit.csv",
         manifest=manifest("identify"),
     params:
-        **job_params("identify", config=IDENT_CONFIG),
+        **job_params("identify", config=IDENT_CONFIG, unknown_order=UNKNOWN_ORDER),
     resources:
         mem_mb=1500,
         runtime=60,
@@ -86,7 +90,7 @@ rule convergence:
     params:
         **job_params("convergence", config={k: v for k, v in config.items() if k in (
             "bridge", "track", "train", "electromagnet", "controller", "simulation", "metrics",
-            "modal", "identification")}, f_max_check=250.0),
+            "modal", "identification")}, f_max_check=250.0, unknown_order=UNKNOWN_ORDER),
     log:
         "results/logs/convergence.log",
     benchmark:

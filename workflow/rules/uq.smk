@@ -19,7 +19,7 @@ rule uq_batch:
         csv="results/uq/batches/{batch}.csv",
         manifest=manifest("uq_batch", "batch"),
     params:
-        **job_params("uq_batch", config=UQ_CONFIG),
+        **job_params("uq_batch", config=UQ_CONFIG, unknown_order=UNKNOWN_ORDER),
     resources:
         mem_mb=1500,
         runtime=60,
@@ -48,7 +48,7 @@ rule uq:
         indices="results/uq/indices.csv",
         manifest=manifest("uq"),
     params:
-        **job_params("uq", config=UQ_CONFIG),
+        **job_params("uq", config=UQ_CONFIG, unknown_order=UNKNOWN_ORDER),
     log:
         "results/logs/uq/collect.log",
     conda:
