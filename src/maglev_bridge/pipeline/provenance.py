@@ -19,6 +19,7 @@
 from __future__ import annotations
 
 import ast
+import functools
 import hashlib
 import json
 from collections.abc import Iterable, Mapping
@@ -75,7 +76,14 @@ def _imports(tree: ast.AST) -> Iterable[ast.Import | ast.ImportFrom]:
 
 
 def imported_modules(path: Path, src: Path) -> set[str]:
-    """Dotted names of the ``maglev_bridge`` modules that the file ``path`` imports."""
+    """Dotted names of the ``maglev_bridge`` modules that the file ``path`` imports (parsed
+    once per version of the file: every rule's closure reads the same modules)."""
+    stat = path.stat()
+    return set(_imported_modules(path, src, stat.st_mtime_ns, stat.st_size))
+
+
+@functools.lru_cache(maxsize=4096)
+def _imported_modules(path: Path, src: Path, mtime_ns: int, size: int) -> frozenset[str]:
     tree = ast.parse(path.read_text(), str(path))
     inside = path.is_relative_to(src)
     package = _package_of(path, src) if inside else []
@@ -95,7 +103,7 @@ def imported_modules(path: Path, src: Path) -> set[str]:
         for name in names:
             if name.split(".")[0] == PACKAGE and _module_path(name, src):
                 found.add(name)
-    return found
+    return frozenset(found)
 
 
 def closure(script: Path | str, src: Path | str) -> list[Path]:
