@@ -7,7 +7,6 @@ links), so a test may edit code without touching the checkout.
 """
 
 import os
-import re
 import shutil
 import signal
 import subprocess
@@ -51,36 +50,57 @@ def work(built, tmp_path):
     return copy
 
 
-def jobs(run: subprocess.CompletedProcess) -> list[dict[str, str]]:
-    """The jobs a dry run schedules: rule, wildcards, reason and inputs."""
-    out, job = [], None
-    for line in run.stdout.splitlines():
-        head = re.match(r"^(?:local)?rule (\w+):$", line)
-        if head:
-            job = {"rule": head.group(1), "wildcards": "", "reason": "", "input": ""}
-            out.append(job)
-            continue
-        field = re.match(r"^\s+(reason|wildcards|input): (.*)$", line)
-        if job is not None and field:
-            job[field.group(1)] = field.group(2)
+def plan(workdir: Path, *args: str) -> dict[str, dict]:
+    """Every job of TARGETS, by name (``rule[wildcard=value]``, from its manifest's path), with
+    its inputs, its outputs and whether Snakemake would run it (``--detailed-summary``)."""
+    run = snakemake_in(workdir, "--detailed-summary", *TARGETS, *SMOKE, *args)
+    assert run.returncode == 0, run.stderr[-3000:]
+    rows = [line.split("\t") for line in run.stdout.splitlines() if line.startswith("results/")]
+    by_log: dict[tuple[str, str], dict] = {}
+    for output, _date, rule, log, inputs, _shell, _status, todo in rows:
+        job = by_log.setdefault((rule, log), {"outputs": set(), "run": False})
+        job["outputs"].add(output)
+        job["inputs"] = set(inputs.split(",")) if inputs != "-" else set()
+        job["run"] |= todo != "no update"
+        if output.startswith("results/provenance/"):
+            job["name"] = name(rule, output)
+    return {job["name"]: job for job in by_log.values()}
+
+
+def name(rule: str, manifest: str) -> str:
+    """``simulate[case=A_100]`` from results/provenance/simulate/case-A_100.json."""
+    stem = Path(manifest).stem
+    if Path(manifest).parent.name == "provenance":
+        return rule
+    key, value = stem.split("-", 1)
+    return f"{rule}[{key}={value}]"
+
+
+def scheduled(jobs: dict[str, dict]) -> set[str]:
+    return {n for n, j in jobs.items() if j["run"]}
+
+
+def roots(jobs: dict[str, dict]) -> set[str]:
+    """Scheduled jobs that read no output of another scheduled job: those that rerun for a
+    reason of their own."""
+    made = {o for n in scheduled(jobs) for o in jobs[n]["outputs"]}
+    return {n for n in scheduled(jobs) if not jobs[n]["inputs"] & made}
+
+
+def downstream(jobs: dict[str, dict], start: set[str]) -> set[str]:
+    """``start`` and every job that reads, directly or not, an output of one of them."""
+    out, todo = set(start), list(start)
+    while todo:
+        made = jobs[todo.pop()]["outputs"]
+        for n, j in jobs.items():
+            if n not in out and j["inputs"] & made:
+                out.add(n)
+                todo.append(n)
     return out
 
 
-def dry(workdir: Path, *args: str) -> list[dict[str, str]]:
-    run = snakemake_in(workdir, "-n", *TARGETS, *SMOKE, *args)
-    assert run.returncode == 0, run.stderr[-3000:]
-    return jobs(run)
-
-
-def name(job: dict[str, str]) -> str:
-    return f"{job['rule']}[{job['wildcards']}]" if job["wildcards"] else job["rule"]
-
-
-DOWNSTREAM = "Input files updated by another job"
-
-
 def test_a_full_run_leaves_nothing_to_do(built):
-    assert dry(built) == []
+    assert scheduled(plan(built)) == set()
 
 
 MODULES = [  # one or more per floor, and the modules imported by name or only by the paper
@@ -98,28 +118,24 @@ MODULES = [  # one or more per floor, and the modules imported by name or only b
 
 @pytest.mark.parametrize("module", MODULES)
 def test_a_code_change_reruns_exactly_the_rules_that_import_it(work, module):
-    """A comment appended to one module: the jobs that Snakemake reruns for it are exactly the
-    jobs whose code input (their adapter's import closure) holds it; every other job it
-    schedules is downstream of one of those."""
+    """A comment appended to one module: Snakemake reruns exactly the jobs whose code input
+    (their adapter's import closure) holds it, and what is downstream of them."""
     path = f"src/maglev_bridge/{module}"
-    holders = {name(j) for j in dry(work, "--forceall") if path in j["input"].split(", ")}
-    assert holders, f"no job of the smoke targets runs {path}"
+    jobs = plan(work)
+    holders = {n for n, j in jobs.items() if path in j["inputs"]}
+    assert holders, f"no job of the targets runs {path}"
     with open(work / path, "a") as f:
         f.write("# a comment: code changed\n")
-    scheduled = dry(work)
-    direct = {name(j) for j in scheduled if path in j["reason"]}
-    assert direct == holders
-    for j in scheduled:
-        assert name(j) in direct or DOWNSTREAM in j["reason"], (name(j), j["reason"])
+    after = plan(work)
+    assert roots(after) <= holders
+    assert scheduled(after) == downstream(after, holders)
 
 
 SMOKE_CASES = ("A_100", "A_100_L7.2", "B_100")
-A_CASES = ("A_100", "A_100_L7.2")
 DESIGN = "identification_design[batch=0]"  # sets every unknown per sample
-CHANGES = {  # an override -> the jobs that read the changed value (a hand-written spec)
+CHANGES = {  # an override -> the jobs that read the changed value and no changed result (spec)
     "bridge: {damping: {zeta: 0.03}}": {f"simulate[case={c}]" for c in SMOKE_CASES},
-    "track: {k_support: 8.0e+7}": {"modal[model=A]", DESIGN}
-    | {f"simulate[case={c}]" for c in A_CASES},
+    "track: {k_support: 8.0e+7}": {"modal[model=A]"},  # then A's runs and the design
     "electromagnet: {pole_area: 0.02}": {DESIGN} | {f"simulate[case={c}]" for c in SMOKE_CASES},
     "metrics: {acc_bands: {local: [56.0, 75.0]}}": {DESIGN}
     | {f"metrics[case={c}]" for c in SMOKE_CASES},
@@ -129,15 +145,16 @@ CHANGES = {  # an override -> the jobs that read the changed value (a hand-writt
 
 @pytest.mark.parametrize("override", list(CHANGES))
 def test_a_config_change_reruns_exactly_the_jobs_that_read_it(work, override):
-    """Each override reruns the jobs that read it (and the config record), plus what is
-    downstream of them; a value set to what it was reruns nothing."""
+    """Each override reruns the jobs that read it (and the config record, which reads every
+    value), plus what is downstream of them, and nothing else; a value set to what it was, in
+    a file that reorders the section's keys, reruns nothing."""
     (work / "same.yaml").write_text("bridge: {damping: {zeta: 0.02, f_pair: [7.0, 70.0]}}\n")
-    assert dry(work, "same.yaml") == []
+    assert scheduled(plan(work, "same.yaml")) == set()
     (work / "new.yaml").write_text(override + "\n")
-    scheduled = dry(work, "new.yaml")
-    direct = {name(j) for j in scheduled if DOWNSTREAM not in j["reason"]}
-    assert direct == CHANGES[override] | {"resolved_config"}
-    assert all("Params have changed" in j["reason"] or DOWNSTREAM in j["reason"] for j in scheduled)
+    jobs = plan(work, "new.yaml")
+    assert roots(jobs) == CHANGES[override] | {"resolved_config"}
+    assert scheduled(jobs) == downstream(jobs, roots(jobs))
+    assert "modal[model=B]" not in scheduled(jobs)
 
 
 def test_a_failed_job_after_a_config_change_is_rerun_not_kept(work):
@@ -169,8 +186,7 @@ def test_a_killed_simulation_after_a_config_change_is_rerun_not_kept(work):
     assert victim is not None, "the simulate job never started"
     os.kill(victim, signal.SIGKILL)
     assert proc.wait(timeout=120) != 0
-    scheduled = {name(j) for j in jobs(snakemake_in(work, "-n", target, *SMOKE, "dt.yaml"))}
-    assert {"simulate[case=A_100]", "metrics[case=A_100]"} <= scheduled
+    assert {"simulate[case=A_100]", "metrics[case=A_100]"} <= scheduled(plan(work, "dt.yaml"))
 
 
 def test_a_truncated_basis_is_removed_and_rebuilt_to_the_same_bytes(work):

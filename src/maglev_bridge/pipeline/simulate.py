@@ -10,6 +10,7 @@ from typing import Any
 from ..interaction.runner import run_case
 from ..interaction.state import SINGLE
 from . import io
+from .log import log
 
 
 def simulate_stage(
@@ -40,8 +41,7 @@ def compile_stage(sections: dict[str, dict[str, Any]], marker: str | Path) -> fl
     ctrl = build_controller(sections["electromagnet"], sections["controller"], train.static_force)
     warm_up(train, ctrl, sections["simulation"])
     seconds = time.perf_counter() - t0
+    log.info("coupled loop compiled or loaded from the numba cache in %.2f s", seconds)
     Path(marker).parent.mkdir(parents=True, exist_ok=True)
-    Path(marker).write_text(
-        f"coupled loop compiled or loaded from the numba cache in {seconds:.2f} s\n"
-    )
+    Path(marker).write_text("coupled loop compiled into numba's cache\n")  # no timing: same bytes
     return seconds
