@@ -453,11 +453,12 @@ if have("uq/bands.csv"):  # the band columns come from the UQ's own file
         "" if pd.isna(lo) else f"{lo:.4g} - {hi:.4g}" + (" (contains paper)" if inside else
                                                           " (excludes paper)")
         for lo, hi, inside in zip(shown["p05"], shown["p95"], shown["inside"], strict=True)]
-else:
-    shown["5-95 % band"] = "(no UQ in this run)"
+else:  # the quick paper (rule paper_quick) or a config without a UQ: no band column
+    display(Markdown("*This paper was built without the UQ: the 5-95 % bands over the unknowns "
+                     "are in the full paper (`results/paper/paper.html`).*"))
 shown = shown[["id", "quantity", "unit", "paper", "tolerance", "reproduced", "rel_error",
                "status", "identified", "rel_error_identified", "status_identified",
-               "5-95 % band", "why it differs"]]
+               *(["5-95 % band"] if "5-95 % band" in shown else []), "why it differs"]]
 styles = [{"selector": "td, th", "props": "text-align: left; vertical-align: top; "
                                            "padding: 3px 6px; font-size: 0.85em"},
           {"selector": "td:last-child", "props": "min-width: 22em"}]
