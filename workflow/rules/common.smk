@@ -51,13 +51,10 @@ def code(script, *extra):
     return [str(f.relative_to(workflow.basedir)) for f in (*files, *sorted(found))]
 
 
-def figure_code(name):
-    """Code input of figure ``name``: the figure adapter plus the registry entry's data and
-    plot modules (imported by name when it is drawn) and theirs."""
-    modules = [SRC / "report" / f"{m}.py" for m in FIGURE_SPECS[name].modules()]
-    found = {f for path in modules for f in prov.closure(path, SRC.parent)}
-    rel = [str(f.relative_to(workflow.basedir)) for f in sorted(found | set(modules))]
-    return sorted(set(code("figure")) | set(rel))
+def figure_code(name, script="figure"):
+    """Code input of the figure ``name``, drawn by adapter ``script``, plus the registry entry's
+    data and plot modules (imported by name when it is drawn) and theirs."""
+    return code(script, *(f"src/maglev_bridge/report/{m}.py" for m in FIGURE_SPECS[name].modules()))
 
 
 # ---------------------------------------------------------------- provenance of every job
@@ -122,9 +119,9 @@ def job_provenance(rule_name, wildcard_items):
     made_by = workflow.get_rule(rule_name)
     inputs = {}
     for f in map(str, made_by.expand_input(wildcards)[0]):
-        maker = _producer(f)
         if f in CACHE_ONLY:  # warms a cache; what it computes is in the code inputs already
             continue
+        maker = _producer(f)
         if maker is None:
             inputs[f] = {"fingerprint": _source_digest(f)}
         else:
@@ -311,11 +308,6 @@ def refuse_target(kind, known, key):
         )
 
     return refuse
-
-
-def study_code(name):
-    """Code input of the study ``name``'s rule, its adapter and its figure modules."""
-    return sorted(set(code("studies")) | set(figure_code(name)))
 
 
 def sampled_out(cfg):

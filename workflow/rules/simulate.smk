@@ -17,7 +17,8 @@ rule kernel:
     params:
         # the compiled loop depends on the types of these sections' values, not on the values
         # (the warm-up run reads them from snakemake.config): a new value compiles nothing
-        **job_params("kernel", types=prov.type_signature(KERNEL_SECTIONS)),
+        **job_params("kernel", sections=list(KERNEL_SECTIONS),
+                     types=prov.type_signature(KERNEL_SECTIONS)),
     log:
         "results/logs/kernel.log",
     benchmark:

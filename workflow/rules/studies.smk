@@ -7,7 +7,7 @@ rule speed_sweep:
         metrics=expand("results/metrics/{case}.json", case=study_cases("speed_sweep")),
         modal=rules.modal_summary.output.json,
         style=STYLE,
-        code=study_code("speed_sweep"),
+        code=figure_code("speed_sweep", "studies"),
     output:
         csv="results/studies/speed_sweep.csv",
         **figure("speed_sweep"),
@@ -27,7 +27,7 @@ rule irregularity_study:
     input:
         metrics=expand("results/metrics/{case}.json", case=study_cases("irregularity")),
         style=STYLE,
-        code=study_code("irregularity_study"),
+        code=figure_code("irregularity_study", "studies"),
     output:
         csv="results/studies/irregularity.csv",
         **figure("irregularity_study"),
@@ -47,7 +47,7 @@ rule track_parameters:
         modal=[f"results/modal/{r['variant']}.npz" for r in TRACK_ROWS],
         metrics=[f"results/metrics/{r['case']}.json" for r in TRACK_ROWS],
         style=STYLE,
-        code=study_code("track_parameters"),
+        code=figure_code("track_parameters", "studies"),
     output:
         csv="results/studies/track_parameters.csv",
         **figure("track_parameters"),

@@ -3,11 +3,11 @@ that params ``figure`` names) drawn from the rule's named inputs (all but ``styl
 ``code``) and its other params."""
 
 from maglev_bridge.pipeline.figures import figure_stage
-from maglev_bridge.pipeline.provenance import job
+from maglev_bridge.pipeline.provenance import declared_params, job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):
     inputs = {k: v for k, v in sm.input.items() if k not in ("code", "style")}
-    params = {k: v for k, v in sm.params.items() if k not in ("provenance", "fingerprint")}
+    params = declared_params(sm)
     name = params.pop("figure", sm.rule)
     figure_stage(name, inputs, params, sm.input.style, [sm.output.png, sm.output.pdf])

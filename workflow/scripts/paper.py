@@ -7,6 +7,5 @@ from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):
-    declared = [str(f) for name, f in sm.input.items() if name != "code"]
-    declared += [str(f) for f in sm.input if str(f) not in declared]  # list-valued inputs
+    declared = [str(f) for f in sm.input]  # every input file, list-valued ones flattened
     render_paper(sm.input.source, Path.cwd(), sm.output.ipynb, sm.output.html, declared)

@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any
 
 MANIFEST_FORMAT = 1
+OWN_PARAMS = ("fingerprint", "provenance")  # the params ``job_params`` adds to a rule's own
 MANIFESTS = "results/provenance"
 PACKAGE = "maglev_bridge"
 
@@ -283,6 +284,11 @@ def remove_damaged(root: Path | str = ".", dry_run: bool = False) -> list[str]:
     return lines
 
 
+def declared_params(sm: Any) -> dict[str, Any]:
+    """A job's params as its rule declares them, without the provenance ones."""
+    return {k: v for k, v in sm.params.items() if k not in OWN_PARAMS}
+
+
 @contextmanager
 def job(sm: Any):
     """The frame of every Snakemake adapter: log to the rule's log, refuse inputs that do not
@@ -296,7 +302,7 @@ def job(sm: Any):
             check_inputs(provenance)
         yield
         if provenance is not None and "manifest" in sm.output.keys():
-            params = {k: v for k, v in sm.params.items() if k not in ("provenance", "fingerprint")}
+            params = declared_params(sm)
             outputs = [o for name, o in sm.output.items() if name != "manifest"]
             write_manifest(
                 sm.output.manifest, sm.rule, dict(sm.wildcards.items()), params, provenance, outputs
