@@ -155,11 +155,12 @@ table(shown)
 
 # %% tags=["remove-input"]
 br, tr, tn, em = cfg["bridge"], cfg["track"], cfg["train"], cfg["electromagnet"]
+st = cfg["structures"][cfg["models"]["A"]["structure"]]  # the paper's bridge
 display(Markdown(
     "### The inferred parameters that matter most\n\n"
-    f"* **Span {br['span']:g} m**: the only span that yields the reported "
+    f"* **Span {st['spans'][0]:g} m**: the only span that yields the reported "
     f"{paper('elements_B')} and {paper('elements_A')} elements with "
-    f"{br['mesh']['girder_dx']:g} m girder elements, {br['diaphragm']['x'][1]:g} m diaphragm "
+    f"{st['girder_dx']:g} m girder elements, {st['diaphragm_x'][1]:g} m diaphragm "
     f"spacing and {tr['support_spacing']:g} m rail beds.\n"
     f"* **Fastener stiffness {tr['k_support'] / 1e6:g} MN/m per rail bed**: the printed "
     "\"120 kN/m\" would let the F-rail sag about 0.2 m and bounce at 3 Hz; "
@@ -232,10 +233,13 @@ figure("fig11_force_gap", "Fig. 11. Suspension force and gap in time.")
 figure("fig12_force_spectra", "Fig. 12. Spectra of the suspension force.")
 cont_path = RES / "metrics/A_cont_100.json"
 if have("metrics/A_cont_100.json"):
+    from maglev_bridge.structure.bridge import bed_pieces
+
+    rail_ends = bed_pieces(st, cfg["track"])[0]
     cont = io.load_json(cont_path)
     display(Markdown(
-        f"**Rail ends.** The FE model's F-rail ends at {cfg['track']['rail_x'][0]:g} and "
-        f"{cfg['track']['rail_x'][1]:g} m on the span (the {paper('elements_A')} elements imply it). Run again with the rail continuing over rigid approach beds "
+        f"**Rail ends.** The FE model's F-rail ends at {rail_ends[0]:g} and "
+        f"{rail_ends[1]:g} m on the span (the {paper('elements_A')} elements imply it). Run again with the rail continuing over rigid approach beds "
         "(`track.rail_ends: continuous`), model A's leading-point force fluctuates with standard "
         f"deviation {cont['force_std']:.1f} N instead of {A['force_std']:.1f} N, its bridge "
         f"acceleration after the 20 Hz low-pass is {cont['bridge_acc20_max']:.4f} instead of "
@@ -359,6 +363,47 @@ if have("studies/track_parameters.csv"):
     figure("study_track_parameters", "Design chart: local band, local deflection share, bridge "
            "and force responses in 55-75 Hz against fastener stiffness (left, 1.2 m spacing) and "
            "rail-bed spacing (right, 60 MN/m).")
+if have("studies/viaduct.csv"):
+    from maglev_bridge.analysis.studies import structure_ratios
+
+    vt = pd.read_csv(studies_dir / "viaduct.csv")
+    spans = vt.drop_duplicates("model").set_index("model")
+    multi = spans[spans["n_spans"] > 1]
+    twin = spans[(spans["n_spans"] == 1) & spans["span_m"].isin(multi["span_m"])]
+    if len(multi) and len(twin):
+        viaduct, single = multi.index[0], twin.index[0]
+        rows = {"bridge_defl_max": "bridge_defl_A", "bridge_acc20_max": "bridge_acc20_A",
+                "bridge_acc80_max": "bridge_acc80_A", "rail_acc20_max": "rail_acc20_A",
+                "rail_acc80_max": "rail_acc80_A"}
+        ratios = structure_ratios(
+            vt, viaduct, single, {m: REPORTED[r]["tolerance"]["rel"] for m, r in rows.items()})
+        by = ratios.groupby("metric", sort=False)
+        words = {"bridge_defl_max": "bridge deflection", "bridge_acc20_max": "20 Hz bridge acc.",
+                 "bridge_acc80_max": "80 Hz bridge acc.", "rail_acc20_max": "20 Hz F-rail acc.",
+                 "rail_acc80_max": "80 Hz F-rail acc."}
+        parts = [f"{words[m]} x{g['ratio'].min():.2f}-{g['ratio'].max():.2f}" for m, g in by]
+        beyond = [f"{words[m]} (tolerance {100 * g['tolerance'].iloc[0]:.0f} %)"
+                  for m, g in by if g["beyond"].any()]
+        v0, v1 = vt["speed_kmh"].min(), vt["speed_kmh"].max()
+        display(Markdown(
+            f"**A viaduct against a single span** ({v0:.0f}-{v1:.0f} km/h, single track). "
+            f"`{viaduct}` is {int(spans.loc[viaduct, 'n_spans'])} simply supported "
+            f"{spans.loc[viaduct, 'span_m']:g} m girders in sequence with the F-rail running on "
+            "over the joints, its responses taken at the middle span's centre; "
+            f"`{single}` is the same girder alone with the paper's free F-rail ends on the span. "
+            "Viaduct over single span: " + "; ".join(parts) + ". "
+            + ("Beyond the tolerance the paper's row of that quantity is held to: "
+               + ", ".join(beyond) + ". The free rail ends of the single-span model (the "
+               "paper's) set these numbers, not the girder."
+               if beyond else "Every ratio lies within the tolerance of the paper's row of that "
+               "quantity: the free rail ends of the single-span model change no number beyond it.")
+            + " Each structure is one entry of the configuration's `structures` section and one "
+            "of `models`, without code."))
+        figure("study_viaduct", "Structures against speed ("
+               + ", ".join(f"`{m}`: {int(r['n_spans'])} x {r['span_m']:g} m"
+                           for m, r in spans.iterrows())
+               + "): bridge and F-rail responses at each structure's output point and the "
+               "leading point's suspension-force fluctuation.")
 
 # %% [markdown]
 # ## 8. What the paper leaves open

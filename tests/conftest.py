@@ -12,8 +12,7 @@ import pytest
 from maglev_bridge.analysis.compare import UNIT_SCALE
 from maglev_bridge.pipeline import config as cfg
 from maglev_bridge.pipeline import io
-from maglev_bridge.structure.bridge import build_mesh
-from maglev_bridge.structure.modes import extract
+from maglev_bridge.structure.bridge import model_basis
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "workflow" / "config" / "config.yaml"
@@ -41,12 +40,7 @@ def bases(config):
     """Modal bases of the default models, as the `modal` rule computes them."""
     m = config["modal"]
     return {
-        model: extract(
-            build_mesh(config["bridge"], config["track"], model),
-            m["f_max"],
-            m["local_energy_share"],
-        )
-        for model in "AB"
+        model: model_basis(config, model, m["f_max"], m["local_energy_share"]) for model in "AB"
     }
 
 
@@ -77,7 +71,6 @@ def tracks(config, bases, vehicle):
             config["bridge"]["damping"],
             train.magnet_length,
             config["simulation"]["shape_step"],
-            config["bridge"]["span"],
             config["electromagnet"]["load_model"],
             config["track"]["fastener_damping"] if b["springs"].size else 0.0,
         )

@@ -75,17 +75,22 @@ def test_a_rail_on_beds_of_one_girder_is_classified_from_the_description():
 
 
 def test_config_bearings_make_a_continuous_bridge(config):
-    """``bridge.supports.x`` puts bearings anywhere on the girder nodes: a middle bearing
-    halves the span, and the fundamental rises towards that of a 12.6 m span; a bearing off the
-    mesh is refused with its key."""
+    """A structure's ``bearings_x`` puts bearings anywhere on the girder nodes: a middle
+    bearing halves the span, and the fundamental rises towards that of a 12.6 m span; a bearing
+    off the mesh is refused with its key."""
+    import copy
+
     from maglev_bridge.structure.bridge import build_mesh, geometry_problems
 
-    bridge = config["bridge"] | {"supports": config["bridge"]["supports"] | {"x": [0, 12.4, 25]}}
-    one = extract(build_mesh(config["bridge"], config["track"], "B"), 40.0, 0.5)["freq"][0]
-    two = extract(build_mesh(bridge, config["track"], "B"), 40.0, 0.5)["freq"][0]
+    two_spans = copy.deepcopy(config)
+    box = two_spans["structures"]["twin_box_25"]
+    box["bearings_x"] = [0.0, 12.4, 25.0]
+    box["diaphragm_x"] = [0.0, 5.0, 10.0, 12.4, 15.0, 20.0, 25.0]
+    one = extract(build_mesh(config, "B"), 40.0, 0.5)["freq"][0]
+    two = extract(build_mesh(two_spans, "B"), 40.0, 0.5)["freq"][0]
     assert 3.0 < two / one < 4.0  # Euler: 4; shear and diaphragms make the short spans softer
-    off = bridge | {"supports": bridge["supports"] | {"x": [0, 12.3, 25]}}
-    assert [p[1] for p in geometry_problems(off, config["track"], "B")] == ["supports.x"]
+    off = box | {"bearings_x": [0.0, 12.3, 25.0]}
+    assert [p[0] for p in geometry_problems(off, None)] == ["diaphragm_x", "bearings_x"]
 
 
 def test_rail_beds_beyond_the_girder_stand_on_shared_rigid_ground():

@@ -32,6 +32,9 @@ def beam_basis(n_el=100, n_modes=12):
         "phi_girder_uz": phi[2::6][None],
         "phi_girder_ry": phi[4::6][None],
         "phi_rail_uz": np.zeros((0, 0, n_modes)),
+        "output_line": np.array(0),
+        "output_x": np.array(L / 2),
+        "length": np.array(L),
     }
 
 
@@ -63,7 +66,6 @@ def test_moving_force_matches_fryba_series(speed):
         {"zeta": 0.0, "f_pair": [7, 70]},
         magnet_length=0.02,
         step=0.001,
-        span=L,
     )
     dt = 2e-4
     scheme = Newmark(np.ones(len(track.omega)), np.zeros(len(track.omega)), track.omega**2, dt)

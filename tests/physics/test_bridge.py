@@ -14,7 +14,7 @@ from maglev_bridge.structure.bridge import build_mesh
 @pytest.mark.parametrize("model", ["A", "B"])
 def test_element_counts_match_the_paper(config, model):
     """Fig. 5: the element counts of models A and B (paper/reported.yaml)."""
-    count = build_mesh(config["bridge"], config["track"], model).element_counts()["total"]
+    count = build_mesh(config, model).element_counts()["total"]
     assert count == REPORTED[f"elements_{model}"]["value"]
 
 
@@ -22,30 +22,31 @@ def test_model_b_carries_the_track_mass_as_dead_load(config):
     """Both models carry the same total mass (ref §3.3): B lumps the F-rail on the girders."""
     totals = []
     for model in "AB":
-        mesh = build_mesh(config["bridge"], config["track"], model)
+        mesh = build_mesh(config, model)
         _, M = assemble(mesh)
         ez = np.zeros(mesh.n_dof)
         ez[2::6] = 1.0
         totals.append(ez @ M @ ez)
-    rail_short = (
-        2
-        * config["track"]["m_track"]
-        * (config["bridge"]["span"] - np.diff(config["track"]["rail_x"])[0])
-    )
+    rail_length = 24.0  # the F-rail over 0.6-24.6 m: 20 bays of 1.2 m
+    rail_short = 2 * config["track"]["m_track"] * (25.0 - rail_length)
     assert totals[1] - totals[0] == pytest.approx(rail_short, rel=1e-9)
 
 
 def test_misplaced_diaphragm_is_refused(config):
-    bridge = copy.deepcopy(config["bridge"])
-    bridge["diaphragm"]["x"] = [0.0, 5.1]
+    bad = copy.deepcopy(config)
+    bad["structures"]["twin_box_25"]["diaphragm_x"] = [0.0, 5.1]
     with pytest.raises(ValueError, match="diaphragm at x = 5.1"):
-        build_mesh(bridge, config["track"], "B")
+        build_mesh(bad, "B")
 
 
 @pytest.mark.parametrize(
     "path,value,expected",
     [
-        (("bridge", "span"), -25.0, "'bridge.span': -25.0 is less than the minimum of 5"),
+        (
+            ("structures", "twin_box_25", "spans", 0),
+            -25.0,
+            "'structures.twin_box_25.spans.0': -25.0 is less than the minimum of 5",
+        ),
         (("track", "k_support"), "6e7", "config key 'track.k_support': '6e7' is not of type"),
         (("bridge", "girder", "mass"), 1.0e9, "allowed range [500, 50000]"),
     ],
@@ -72,14 +73,15 @@ def test_missing_and_unknown_keys_are_named(config):
 
 
 def continuous_track(config, approach=12.0):
-    return config["track"] | {"rail_ends": "continuous", "approach_length": approach}
+    """The config with a continuous F-rail running ``approach`` [m] on beyond its end beds."""
+    track = config["track"] | {"rail_ends": "continuous", "approach_length": approach}
+    return config | {"track": track}
 
 
 def test_continuous_rail_runs_on_over_rigid_approach_beds(config):
     """rail_ends continuous: the F-rail extends ``approach_length`` beyond both ends of rail_x
     at the same 0.15 m mesh, on beds every 1.2 m; beds off the span sit on fixed ground."""
-    track = continuous_track(config, 6.0)
-    mesh = build_mesh(config["bridge"], track, "A")
+    mesh = build_mesh(continuous_track(config, 6.0), "A")
     x_r = mesh.nodes[mesh.node_sets["rail_0"], 0]
     assert (x_r[0], x_r[-1]) == pytest.approx((-5.4, 30.6))
     counts = mesh.element_counts()
@@ -88,7 +90,7 @@ def test_continuous_rail_runs_on_over_rigid_approach_beds(config):
     assert len(ground) == 10 and mesh.fixed[ground].all()
     below = mesh.springs[:, 1]
     x_bed = mesh.nodes[mesh.springs[:, 0], 0]
-    off_span = (x_bed < 0) | (x_bed > config["bridge"]["span"])
+    off_span = (x_bed < 0) | (x_bed > 25.0)
     assert np.isin(below[off_span], ground).all() and not np.isin(below[~off_span], ground).any()
 
 
@@ -97,8 +99,9 @@ def test_uniform_load_on_the_approach_rail_settles_by_q_s_over_k(config):
     every bed by q s / k (each bed carries q s): the approach beds are rigidly grounded."""
     from maglev_bridge.structure.static import uniform_line_load
 
-    track = continuous_track(config, 12.0)
-    mesh = build_mesh(config["bridge"], track, "A")
+    continuous = continuous_track(config, 12.0)
+    track = continuous["track"]
+    mesh = build_mesh(continuous, "A")
     q = 2.0e4  # N/m
     x_bed = -5.4  # 6 m from the rail's free end at -11.4 and 5.4 m from the girder end
     w = uniform_line_load(mesh, "rail_0", q, x_bed)["rail_0"]

@@ -9,7 +9,7 @@ import pytest
 from maglev_bridge.analysis import signals
 from maglev_bridge.interaction.coupling import SimulationError
 from maglev_bridge.interaction.runner import run_case, run_sections
-from maglev_bridge.structure.bridge import build_mesh
+from maglev_bridge.structure.bridge import build_mesh, model_basis, model_sections
 from maglev_bridge.structure.modes import extract
 from maglev_bridge.structure.static import uniform_line_load
 
@@ -17,9 +17,9 @@ from maglev_bridge.structure.static import uniform_line_load
 def uniform_load_deflection(config, model, line_load):
     """Static FE (full stiffness, no modal truncation) mid-span deflections under a uniform
     line load on track 0 over the loaded line's length."""
-    mesh = build_mesh(config["bridge"], config["track"], model)
+    mesh = build_mesh(config, model)
     line = "rail_0" if model == "A" else "girder_0"
-    out = uniform_line_load(mesh, line, line_load, config["bridge"]["span"] / 2)
+    out = uniform_line_load(mesh, line, line_load, 12.5)  # the 25 m span's centre
     return {"girder": out["girder_0"], "rail": out.get("rail_0")}
 
 
@@ -67,7 +67,8 @@ def test_unstable_coupled_system_is_refused(tmp_path, config):
     bridge["damping"]["zeta"] = 0.005
     out = tmp_path / "A_unstable.npz"
     modal_npz = tmp_path / "A.npz"
-    modal_stage(bridge, config["track"], config["modal"], "A", modal_npz, tmp_path / "modes.csv")
+    sections = model_sections(config | {"bridge": bridge}, "A")
+    modal_stage(sections, config["modal"], "A", modal_npz, tmp_path / "modes.csv")
     with pytest.raises(
         SimulationError, match="case A_unstable: the linearised coupled system is unstable"
     ):
@@ -116,7 +117,7 @@ CUTOFF_A = pytest.mark.xfail(
 @pytest.mark.parametrize("model", [pytest.param("A", marks=CUTOFF_A), "B"])
 def test_default_mode_cutoff_is_converged(config, sections, reference_runs, model):
     """Raising the modal cut-off from 150 to 250 Hz moves them by < 2 %."""
-    mesh = build_mesh(config["bridge"], config["track"], model)
+    mesh = build_mesh(config, model)
     basis = extract(mesh, 250.0, config["modal"]["local_energy_share"])
     case = config["cases"][f"{model}_100"]
     wide = peak_80hz(run_case(basis, case, sections, model)[0])
@@ -168,11 +169,7 @@ def test_identified_set_mode_cutoff_is_converged(config, identified_reference, m
     from maglev_bridge.interaction.runner import run_case
 
     sections, case = identified_case(config, model)
-    wide = extract(
-        build_mesh(sections["bridge"], sections["track"], model),
-        250.0,
-        config["modal"]["local_energy_share"],
-    )
+    wide = model_basis(config | sections, model, 250.0, config["modal"]["local_energy_share"])
     wider = peak_80hz(run_case(wide, case, sections, "250 Hz")[0])
     for key, value in identified_reference[model].items():
         assert value == pytest.approx(wider[key], rel=0.02), key
@@ -190,7 +187,7 @@ def test_stability_of_the_modules_on_the_structure_is_that_of_the_whole_train(
 
     train, ctrl = vehicle
     track = tracks[model]
-    P = track.shapes_at(train.point_x(track.span / 2 + train.length / 2))
+    P = track.shapes_at(train.point_x(track.length / 2 + train.length / 2))
     assert np.any(~np.any(P.reshape(train.n_modules, -1) != 0, axis=1))  # some modules are off
     full = poles(state_matrix(train, ctrl, P, track.omega, track.damping))
     split = coupled_poles(train, ctrl, P, track.omega, track.damping)
@@ -217,7 +214,7 @@ def test_coupled_poles_at_the_ends(tracks, vehicle, where):
     else:
         if where == "train on it":
             train = replace(train, module_offsets=train.module_offsets[:6])  # 19.2 m of 25 m
-        nose = -1.0 if where == "train before the span" else track.span - 2.0
+        nose = -1.0 if where == "train before the span" else track.length - 2.0
         P = track.shapes_at(train.point_x(nose))
         on = np.any(P.reshape(train.n_modules, -1) != 0, axis=1)
         assert on.all() if where == "train on it" else not on.any()

@@ -2,7 +2,6 @@
 refused before any job with the key named, the memory of a run from its size, canonical modes,
 and result files that fail with their path and the rule that makes them."""
 
-import copy
 import math
 import subprocess
 import sys
@@ -78,13 +77,64 @@ BAD = {
         "variants: {Ax: {base: A, track: {k_support: -6.0e+7}}}",
         "config key 'variants.Ax.track.k_support': -60000000.0 is less than the minimum",
     ),
-    "variant longer span": (
-        "variants: {Ax: {base: A, bridge: {span: 30.0}}}",
-        "needs a diaphragm on each bearing, at 0 and at the span 30.0 m",
+    "longer span without its diaphragms": (
+        "structures: {twin_box_25: {spans: [30.0]}}",
+        "config key 'structures.twin_box_25.diaphragm_x': [0.0, 5.0, 10.0, 15.0, 20.0, 25.0] m: "
+        "needs a diaphragm on each bearing [0.0, 30.0] m of the 30.0 m span",
     ),
-    "rail off the span": (
-        "variants: {Ax: {base: A, bridge: {span: 30.0, diaphragm: {x: [0.0, 10.0, 20.0, 30.0]}}}}",
-        "config key 'track.rail_x' (variant Ax): [0.6, 24.6] m leaves 5.4 m",
+    "rail that leaves every girder": (
+        "structures: {single_box_25: {spans: [8.0]}}\n"
+        "variants: {Ax: {base: girder25, track: {bed_end_distance: 5.0}}}",
+        "config key 'variants.Ax.track.bed_end_distance' (variant Ax): 5.0 m from both ends "
+        "leaves no rail bed on the 8.0 m span at x = 0.0 m: the F-rail would leave that girder",
+    ),
+    "rail bed off any line": (
+        "track: {bed_end_distance: 0.7}",
+        "config key 'track.support_spacing': rail beds at 0.7 + k 1.2 m from a span's start "
+        "miss the 0.2 m girder mesh",
+    ),
+    "bearing off the girder": (
+        "structures: {viaduct_3x25: {bearings_x: [0.0, 26.0]}}",
+        "config key 'structures.viaduct_3x25.bearings_x': [0.0, 26.0] m: bearings must be two "
+        "or more ascending girder nodes on the 25.0 m span",
+    ),
+    "output point off the structure": (
+        "structures: {single_box_25: {output: {span: 1}}}",
+        "config key 'structures.single_box_25.output': span 1, line 0: off the structure",
+    ),
+    "output point off its span": (
+        "structures: {single_box_30: {output: {x: 31.0}}}",
+        "config key 'structures.single_box_30.output.x': 31.0 m is off the 30.0 m span 0",
+    ),
+    "joints without a gap": (
+        "structures: {viaduct_3x25: {joint_gap: 0.0}}",
+        "config key 'structures.viaduct_3x25.joint_gap': 0.0 m: 3 girders in sequence need a "
+        "gap > 0",
+    ),
+    "transverse members on one girder line": (
+        "structures: {single_box_30: {diaphragm_x: [0.0, 30.0], diaphragm_dx: 0.2}}",
+        "config key 'structures.single_box_30.diaphragm_x': [0.0, 30.0] m: one girder line has "
+        "no transverse members",
+    ),
+    "model on an unknown structure": (
+        "models: {C: {structure: twin_box_52, track: f_rail}}",
+        "config key 'models.C.structure': 'twin_box_52' is not an entry of structures",
+    ),
+    "no F-rail over joints": (
+        "models: {V0: {structure: viaduct_3x25, track: none}}",
+        "config key 'models.V0.track': a model without the F-rail on structures.viaduct_3x25",
+    ),
+    "unknown study": (
+        "studies: {viaductt: {models: [viaduct], speeds_kmh: [100.0]}}",
+        "config key 'studies': Additional properties are not allowed ('viaductt'",
+    ),
+    "study on an unknown model": (
+        "studies: {viaduct: {models: [viaduct, viaduct2]}}",
+        "config key 'studies.viaduct.models': 'viaduct2' is not an entry of models",
+    ),
+    "variant of an unknown model": (
+        "variants: {Ax: {base: A2}}",
+        "config key 'variants.Ax.base': 'A2' is not an entry of models",
     ),
     "duplicate case": (
         "cases: {A_100_again: {model: A, speed_kmh: 100.0}}",
@@ -126,22 +176,25 @@ def test_bad_config_is_refused_naming_the_key(base, name):
     assert message in str(err.value)
 
 
-def test_a_fine_variant_and_a_derived_span_pass(base):
-    """The guards refuse only what is wrong: a 30 m span with its own diaphragms and rail."""
+def test_a_fine_structure_passes(base):
+    """The guards refuse only what is wrong: a twin 30 m span with its own diaphragms, as a
+    structure entry and a model, with its F-rail from the same track section."""
     good = merge(
         base,
-        {
-            "variants": {
-                "A30": {
-                    "base": "A",
-                    "bridge": {
-                        "span": 30.0,
-                        "diaphragm": {"x": [0.0, 6.0, 12.0, 18.0, 24.0, 30.0]},
-                    },
-                    "track": {"rail_x": [0.6, 29.4]},
-                }
-            }
-        },
+        yaml.safe_load(
+            """
+            structures:
+              twin_box_30:
+                girder_lines_y: [-2.2, 2.2]
+                spans: [30.0]
+                girder_dx: 0.2
+                diaphragm_x: [0.0, 6.0, 12.0, 18.0, 24.0, 30.0]
+                diaphragm_dx: 0.2
+                output: {}
+            models: {A30: {structure: twin_box_30, track: f_rail}}
+            cases: {A30_100: {model: A30, speed_kmh: 100.0}}
+            """
+        ),
     )
     cfg.validate(good)
 
@@ -155,7 +208,7 @@ def test_history_size_is_the_runs_arrays(config, bases):
     case = cases["A_100"] | {"output_stride": 7}
     sections = case_sections(config, variants, case)
     run, meta = run_case(bases["A"], case, sections, "A_100")
-    size = guards.run_size(case, sections, n_modes=len(meta["modes"]))
+    size = guards.run_size(case, sections, len(meta["modes"]), meta["structure_length"])
     assert size.samples == len(run["t"]) == meta["n_steps"] // 7 + 1
     assert run["t"][-1] == pytest.approx(7 * (size.samples - 1) * sections["simulation"]["dt"])
     held = sum(a.size for a in run.arrays().values()) * 8
@@ -214,17 +267,19 @@ def test_declared_memory_covers_a_slow_run(tmp_path, config, bases):
     peak_mb = float(run.stdout.split()[-1])
     variants, _ = expand(config)
     case = {"model": "B", "speed_kmh": 20.0}
-    size = guards.run_size(case, case_sections(config, variants, case), len(bases["B"]["freq"]))
+    sections = case_sections(config, variants, case)
+    size = guards.run_size(case, sections, len(bases["B"]["freq"]), 25.0)
     declared = timestep.job_memory_mb(size)
     assert peak_mb < declared < 4 * peak_mb
 
 
 def test_modal_extraction_twice_gives_the_same_bytes(tmp_path, config):
     from maglev_bridge.pipeline.modal import modal_stage
+    from maglev_bridge.structure.bridge import model_sections
 
     for k in (1, 2):
         modal_stage(
-            config["bridge"], config["track"], config["modal"], "A",
+            model_sections(config, "A"), config["modal"], "A",
             tmp_path / f"A{k}.npz", tmp_path / f"modes{k}.csv",
         )  # fmt: skip
     for name in ("A{}.npz", "modes{}.csv"):
@@ -237,7 +292,7 @@ def test_modes_do_not_depend_on_the_start_vector(config, monkeypatch):
     rotated to the same two modes, every sign is the same (to the solver's accuracy)."""
     from maglev_bridge.structure.bridge import build_mesh
 
-    mesh = build_mesh(config["bridge"], config["track"], "A")
+    mesh = build_mesh(config, "A")
     one = modes.extract(mesh, 150.0, 0.5)
     monkeypatch.setattr(modes, "START_SEED", 7)
     two = modes.extract(mesh, 150.0, 0.5)
@@ -275,10 +330,12 @@ def test_inertia_count_matches_the_eigenvalues():
 
 def test_negative_stiffness_is_refused_naming_the_model(tmp_path, config):
     from maglev_bridge.pipeline.modal import modal_stage
+    from maglev_bridge.structure.bridge import model_sections
 
-    track = copy.deepcopy(config["track"]) | {"k_support": -6.0e7}
+    sections = model_sections(config, "A")
+    sections["track"] = sections["track"] | {"k_support": -6.0e7}
     with pytest.raises(modes.ModalError, match="model A: the stiffness matrix is not positive"):
-        modal_stage(config["bridge"], track, config["modal"], "A", tmp_path / "A.npz",
+        modal_stage(sections, config["modal"], "A", tmp_path / "A.npz",
                     tmp_path / "modes.csv")  # fmt: skip
     assert not (tmp_path / "A.npz").exists()
 

@@ -49,7 +49,7 @@ def rail_track(bases, config):
     basis = bases["A"]
     local = int(np.flatnonzero(basis["kind"] == "local")[0])
     modes = np.array([0, local])
-    return basis, modes, modal_track(basis, modes, config["bridge"]["damping"], MAGNET, 0.01, 25.0)
+    return basis, modes, modal_track(basis, modes, config["bridge"]["damping"], MAGNET, 0.01)
 
 
 def test_rail_has_free_ends_with_nonzero_shape(rail_track):
@@ -112,7 +112,7 @@ def test_generalised_load_is_continuous_sliding_off_a_free_end(rail_track):
 def test_point_table_is_the_shape_at_the_centre(rail_track, config):
     """Eq. (7) as printed: the point model reads phi at the magnet centre, 0 off the line."""
     basis, modes, _ = rail_track
-    track = modal_track(basis, modes, config["bridge"]["damping"], MAGNET, 0.01, 25.0, "point")
+    track = modal_track(basis, modes, config["bridge"]["damping"], MAGNET, 0.01, "point")
     x0, x1 = ends(basis)
     x = np.linspace(x0 + 1e-3, x1 - 1e-3, 997)
     scale = np.abs(basis["phi_rail_uz"][0][:, modes]).max(axis=0)
@@ -195,6 +195,9 @@ def rail_basis(mesh, n_el, f_max=np.inf):
         "phi_girder_uz": np.zeros((1, n_el + 1, len(freq))),
         "phi_girder_ry": np.zeros((1, n_el + 1, len(freq))),
         "x_girder": mesh.nodes[beam, 0],
+        "output_line": np.array(0),
+        "output_x": np.array(mesh.nodes[n_el // 2, 0]),
+        "length": np.array(mesh.nodes[n_el, 0]),
         "springs": mesh.springs,
         "spring_delta": phi[6 * mesh.springs[:, 0] + 2] - phi[6 * mesh.springs[:, 1] + 2],
     }, (K, M, free)
@@ -242,8 +245,8 @@ def test_spread_force_attenuates_harmonic_k_by_sinc(springs_basis, length):
     basis = springs_basis
     modes = np.arange(min(12, len(basis["freq"])))
     undamped = {"zeta": 0.0, "f_pair": [7, 70]}
-    point = modal_track(basis, modes, undamped, length, 0.002, 36.0, "point")
-    spread = modal_track(basis, modes, undamped, length, 0.002, 36.0)
+    point = modal_track(basis, modes, undamped, length, 0.002, "point")
+    spread = modal_track(basis, modes, undamped, length, 0.002)
     dx = 0.0005
     x = np.arange(-1.0, 37.0, dx)
     tp, ts = point.shapes_at(x), spread.shapes_at(x)
@@ -260,11 +263,10 @@ def test_continuous_rail_run_starts_at_rest_before_the_rail(config, vehicle):
     (not on the approach rail, which would begin with an unloaded rail under the magnets), so
     the first steps stay at the rated force; the magnet-seen shapes are zero there."""
     from maglev_bridge.interaction.runner import run_case
-    from maglev_bridge.structure.bridge import build_mesh
-    from maglev_bridge.structure.modes import extract
+    from maglev_bridge.structure.bridge import model_basis
 
     track = config["track"] | {"rail_ends": "continuous"}
-    basis = extract(build_mesh(config["bridge"], track, "A"), 110.0, 0.5)
+    basis = model_basis(config | {"track": track}, "A", 110.0, 0.5)
     x0 = basis["x_rail"][0]
     sections = {k: config[k] for k in ("bridge", "train", "electromagnet", "controller")}
     sections |= {

@@ -41,14 +41,13 @@ def test_basis_does_not_depend_on_damping(config):
     either must not rerun it): the basis of model A is the same array for array without them."""
     import copy
 
-    from maglev_bridge.structure.bridge import build_mesh
-    from maglev_bridge.structure.modes import extract
+    from maglev_bridge.structure.bridge import model_basis
 
-    bridge, track = copy.deepcopy(config["bridge"]), copy.deepcopy(config["track"])
-    reference = extract(build_mesh(bridge, track, "A"), 80.0, 0.5)
-    bridge["damping"] = {"zeta": 0.05, "f_pair": [1.0, 200.0]}
-    track["fastener_damping"] = 4.0e4
-    changed = extract(build_mesh(bridge, track, "A"), 80.0, 0.5)
+    changed_config = copy.deepcopy(config)
+    reference = model_basis(config, "A", 80.0, 0.5)
+    changed_config["bridge"]["damping"] = {"zeta": 0.05, "f_pair": [1.0, 200.0]}
+    changed_config["track"]["fastener_damping"] = 4.0e4
+    changed = model_basis(changed_config, "A", 80.0, 0.5)
     assert reference.keys() == changed.keys()
     for key in reference:
         assert np.array_equal(reference[key], changed[key], equal_nan=key == "wavelength"), key

@@ -34,16 +34,18 @@ def test_spacing_variant_builds_a_consistent_mesh(config):
     variants, _ = studies.expand(config)
     for name in ("A_s0.8", "A_s1", "A_s1.4", "A_s1.6"):
         sections = studies.variant_sections(config, variants, name)
-        mesh = build_mesh(sections["bridge"], sections["track"], "A")
+        mesh = build_mesh(config | sections, "A")
         s = sections["track"]["support_spacing"]
         x = mesh.nodes[mesh.springs[:, 0], 0]
         assert np.allclose(np.diff(np.unique(x)), s)  # beds at the new spacing
-        assert x.min() == pytest.approx(0.6) and x.max() <= 24.6 + 1e-9
+        assert x.min() == pytest.approx(0.6)
+        # the whole number of bays nearest to centring the beds on the 25 m span
+        assert x.max() == pytest.approx(0.6 + round(23.8 / s) * s)
 
 
 def test_spacing_off_the_girder_mesh_is_refused(config):
     with pytest.raises(ValueError, match="support_spacing: 1.3 m"):
-        studies.spacing_overrides(1.3, 0.6, 25.0, 0.2)
+        studies.spacing_overrides(1.3, 0.2)
 
 
 def test_unknown_study_model_is_refused(config):
@@ -51,7 +53,9 @@ def test_unknown_study_model_is_refused(config):
 
     bad = copy.deepcopy(config)
     bad["studies"]["speed_sweep"]["models"] = ["C"]
-    with pytest.raises(ConfigError, match="studies.speed_sweep.models.0"):
+    with pytest.raises(
+        ConfigError, match="studies.speed_sweep.models.: .C. is not an entry of models"
+    ):
         validate(bad)
 
 

@@ -6,9 +6,39 @@
 # YAML 1.1 pitfall: write exponents with a sign (3.45e+10), or PyYAML reads a string; the
 # schema (workflow/schemas/config.schema.yaml) rejects any that slip through.
 
-bridge:
-  span: 25.0                    # m; inferred: group's 25 m Changsha girder, 5 m diaphragm pitch, exact 382/744 element counts (ref §3.2)
-  track_spacing: 4.4            # m; published: seed "4.4 m between the track centrelines"
+structures:                     # what the trains cross: girder lines and their members (structure.bridge); x from each span's start
+  twin_box_25:                  # the paper's twin box-girder bridge, one girder line per track (ref §3.2)
+    girder_lines_y: [-2.2, 2.2] # m; published: seed "4.4 m between the track centrelines"
+    spans: [25.0]               # m; inferred: group's 25 m Changsha girder, 5 m diaphragm pitch, exact 382/744 element counts (ref §3.2)
+    girder_dx: 0.2              # m; inferred: 125 elements per girder, exact element count (ref §3.2)
+    diaphragm_x: [0.0, 5.0, 10.0, 15.0, 20.0, 25.0]   # m; published: seed "at 5 m intervals" (six on 25 m, ref §3.2)
+    diaphragm_dx: 0.2           # m; inferred: 22 elements per diaphragm (ref §3.2)
+    output: {span: 0, line: 0}  # published: seed, mid-span responses of the loaded girder (track 0)
+  single_box_25:                # assumed: one girder of the viaduct alone: a single-track 25 m simple span of the paper's box girder
+    girder_lines_y: [0.0]       # m; assumed: one track
+    spans: [25.0]               # m; assumed: the paper's span
+    girder_dx: 0.2              # m; assumed: the paper's mesh
+    output: {span: 0, line: 0}  # assumed: mid-span
+  single_box_30:                # assumed: a single-track 30 m simple span of the paper's box girder (no diaphragms)
+    girder_lines_y: [0.0]       # m; assumed: one track
+    spans: [30.0]               # m; assumed: a common LMS maglev span
+    girder_dx: 0.2              # m; assumed: the paper's mesh
+    output: {span: 0, line: 0}  # assumed: mid-span
+  viaduct_3x25:                 # assumed: three simply supported 25 m box girders in sequence, single track, the F-rail continuous over the joints
+    girder_lines_y: [0.0]       # m; assumed: one track
+    spans: [25.0, 25.0, 25.0]   # m; assumed: the paper's span, three times
+    joint_gap: 0.1              # m; assumed: expansion gap between two girder ends
+    girder_dx: 0.2              # m; assumed: the paper's mesh
+    output: {span: 1, line: 0}  # assumed: the middle span's centre
+
+models:                         # a model: a structure and its track option (f_rail or none)
+  A: {structure: twin_box_25, track: f_rail}   # published: seed, the train-track-bridge model
+  B: {structure: twin_box_25, track: none, extra_dead_load: 270.0}   # published: seed, the train-bridge model; inferred: 270 kg/m = the F-rail line mass lumped on each girder (ref §3.3)
+  girder25: {structure: single_box_25, track: f_rail}   # assumed: the 25 m single girder with the paper's F-rail (free ends on the span)
+  girder30: {structure: single_box_30, track: f_rail}   # assumed: the 30 m girder with the paper's F-rail
+  viaduct: {structure: viaduct_3x25, track: f_rail}      # assumed: the 3 x 25 m viaduct with the paper's F-rail
+
+bridge:                         # the sections and bearings of every structure's girders
   E: 3.45e+10                   # Pa; published: seed, C50 concrete
   nu: 0.2                       # -; assumed: concrete Poisson ratio (G = E/2.4, ref §3.3)
   girder:                       # one box girder per track, equivalent beam (Fig. 4 lost)
@@ -20,15 +50,10 @@ bridge:
     shear_area_vertical: 1.0    # m^2; inferred: two 0.25 m webs x 2.0 m clear depth (BEAM188 is Timoshenko, ref §3.5)
     shear_area_lateral: 0.8     # m^2; assumed: flanges 2.6 + 1.9 m x 0.22 m x 5/6; only with in-plane DOFs
     polar_mass: 5000.0          # kg m^2/m; inferred: ref §8 (radius of gyration 1.0 m)
-  model_B_extra_dead_load: 270.0  # kg/m; inferred: ref §3.3, the F-rail line mass lumped on each girder in model B
   diaphragm:
-    x: [0.0, 5.0, 10.0, 15.0, 20.0, 25.0]   # m; published: seed "at 5 m intervals" (six on 25 m, ref §3.2)
     thickness: 0.3              # m; published: seed "diaphragm plates of thickness 0.3 m"
     depth: 0.6                  # m; inferred: effective depth calibrated to the 1.87 mm load sharing (ref §3.3)
     density: 2600.0             # kg/m^3; assumed: reinforced concrete
-  mesh:
-    girder_dx: 0.2              # m; inferred: 125 elements per girder, exact element count (ref §3.2)
-    diaphragm_dx: 0.2           # m; inferred: 22 elements per diaphragm (ref §3.2)
   supports:
     torsion_restrained: true    # inferred: torsional bearings; free twist drops mode 2 to 7.8 Hz (ref §10)
   restrain_in_plane: true       # assumed: vertical study; planar grillage, in-plane DOFs decouple exactly
@@ -40,7 +65,7 @@ track:                          # one merged F-rail line per track (seed: left a
   E_steel: 2.1e+11              # Pa; published: seed "2.1 x 10^5 MPa"
   nu_steel: 0.3                 # -; assumed
   density_steel: 7850.0         # kg/m^3; assumed
-  rail_x: [0.6, 24.6]           # m; inferred: 21 rail beds at 1.2 m centred on the 25 m span (ref §3.2)
+  bed_end_distance: 0.6         # m; inferred: 21 rail beds at 1.2 m centred on the 25 m span (ref §3.2): the first 0.6 m from each girder end
   rail_dx: 0.15                 # m; inferred: 160 elements per track, exact element count (ref §3.2)
   support_spacing: 1.2          # m; published: seed "rail beds installed at a distance of 1.2 m"
   I_rail_each: 6.4e-6           # m^4; inferred: EI_track = 2.67e6 N m^2 fitted to 67.2/70.2/74.3 Hz at 7.2/6.0/4.2 m (ref §4)
@@ -126,6 +151,10 @@ studies:                        # each study: one entry here + one rule (README 
     speed_kmh: 100.0            # km/h; published: the paper's speed
     k_support: [3.0e+7, 4.5e+7, 6.0e+7, 8.0e+7, 1.2e+8]   # N/m; assumed: around the inferred 6e7 (1.2e8 = the seed's "120" read as kN/mm)
     support_spacing: [0.8, 1.0, 1.2, 1.4, 1.6]          # m; assumed: around the published 1.2 m (multiples of the 0.2 m girder mesh)
+
+  viaduct:                      # structures against speed: the viaduct's middle span against single spans
+    models: [girder25, viaduct, girder30]   # assumed: the viaduct's girder alone, the viaduct, a longer span
+    speeds_kmh: {start: 80.0, stop: 120.0, step: 20.0}   # km/h; assumed: around the paper's 100 km/h
 
 variants:                       # named model variants: a base model plus overrides (README "Adding a study")
   A_cont: {base: A, track: {rail_ends: continuous}}   # assumed: the F-rail runs on over rigid approach beds (Fig. 11 for both rail ends)

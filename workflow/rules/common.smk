@@ -17,12 +17,13 @@ import numpy as np
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))  # the package, also without install
 from maglev_bridge.interaction.timestep import job_memory_mb
 from maglev_bridge.pipeline.cases import case_sections as _case_sections, expand as expand_studies
-from maglev_bridge.pipeline.cases import identified_name, variant_sections
+from maglev_bridge.pipeline.cases import identified_name, modal_sections, structure_length
+from maglev_bridge.pipeline.cases import variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.guards import run_size
-from maglev_bridge.structure.bridge import read_sections
 from maglev_bridge.pipeline import provenance as prov
+from maglev_bridge.structure.bridge import model_sections as bridge_model_sections
 from snakemake.iocontainers import Wildcards
 from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS, stems as figure_stems
 
@@ -154,24 +155,23 @@ def study_cases(study):
     return _study_cases(config, study) if study in config.get("studies", {}) else []
 
 
+def study_models(study):
+    """What a model of a study is built from (``structure.bridge.model_sections``), per model."""
+    spec = config.get("studies", {}).get(study, {})
+    return {m: bridge_model_sections(config, m) for m in spec.get("models", [])}
+
+
 def study_targets():
     """Table and figure of every study in the config (the figure named by its rule)."""
     rule_of = {"speed_sweep": "speed_sweep", "irregularity": "irregularity_study",
-               "track_parameters": "track_parameters"}
+               "track_parameters": "track_parameters", "viaduct": "viaduct"}
     return [path for study in config.get("studies", {}) for path in (
         f"results/studies/{study}.csv", f"results/figures/{FIGURE_SPECS[rule_of[study]].stem}.png")]
 
 
 def model_sections(wildcards):
-    """Bridge and track sections (with overrides) and base model of a model variant: all that
-    shapes its modal basis (the Rayleigh damping and the fastener dashpots do not: they enter the
-    coupled run, tests/physics/test_modal.py)."""
-    sections = variant_sections(config, VARIANTS, wildcards.model)
-    out = {"base": sections["base"]}
-    out["bridge"] = {k: v for k, v in sections["bridge"].items() if k != "damping"}
-    if "track" in read_sections(sections["base"]):
-        out["track"] = {k: v for k, v in sections["track"].items() if k != "fastener_damping"}
-    return out
+    """All that shapes a model variant's modal basis (``pipeline.cases.modal_sections``)."""
+    return modal_sections(config, VARIANTS, wildcards.model)
 
 
 def case_params(wildcards):
@@ -202,7 +202,8 @@ def simulate_mem_mb(wildcards):
     """Memory of a simulate job from the run's size (timestep.job_memory_mb)."""
     case = CASE_TABLE[wildcards.case]
     sections = _case_sections(config, VARIANTS, case)
-    return job_memory_mb(run_size(case, sections, basis_modes(case["model"])))
+    length = structure_length(config, VARIANTS, case["model"])
+    return job_memory_mb(run_size(case, sections, basis_modes(case["model"]), length))
 
 
 def case_modal(wildcards):

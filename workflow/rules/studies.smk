@@ -12,7 +12,7 @@ rule speed_sweep:
         csv="results/studies/speed_sweep.csv",
         **figure("speed_sweep"),
     params:
-        **job_params("speed_sweep", bridge=config["bridge"], track=config["track"],
+        **job_params("speed_sweep", models=study_models("speed_sweep"), track=config["track"],
                      train=config["train"]),
     log:
         "results/logs/studies/speed_sweep.log",
@@ -55,6 +55,26 @@ rule track_parameters:
         **job_params("track_parameters", variants=TRACK_ROWS),
     log:
         "results/logs/studies/track_parameters.log",
+    conda:
+        ENV
+    script:
+        "../scripts/studies.py"
+
+
+# Structures against speed: the 3 x 25 m viaduct (F-rail continuous over the joints) against
+# single spans of the same girder, all single track.
+rule viaduct:
+    input:
+        metrics=expand("results/metrics/{case}.json", case=study_cases("viaduct")),
+        style=STYLE,
+        code=figure_code("viaduct", "studies"),
+    output:
+        csv="results/studies/viaduct.csv",
+        **figure("viaduct"),
+    params:
+        **job_params("viaduct", models=study_models("viaduct"), train=config["train"]),
+    log:
+        "results/logs/studies/viaduct.log",
     conda:
         ENV
     script:

@@ -2,20 +2,58 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: maglev-bridge configuration (SI units; see workflow/config/config.yaml for sources)
 type: object
 additionalProperties: false
-required: [bridge, track, modal, train, electromagnet, controller, simulation, cases, metrics, paper, irregularity]
+required: [structures, models, bridge, track, modal, train, electromagnet, controller, simulation, cases, metrics, paper, irregularity]
 
 $defs:
   pos: {type: number, exclusiveMinimum: 0}
 
 properties:
+  structures:
+    type: object
+    description: "what the trains cross, by its members (structure.bridge); x of a member from its span's start [m]"
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [girder_lines_y, spans, girder_dx, output]
+      properties:
+        girder_lines_y: {type: array, minItems: 1, items: {type: number, minimum: -20, maximum: 20}, description: "y of the girder lines, one per track, ascending [m]"}
+        spans: {type: array, minItems: 1, items: {type: number, minimum: 5, maximum: 200}, description: "girder lengths in sequence, each simply supported [m]"}
+        joint_gap: {type: number, minimum: 0, maximum: 1, description: "gap between two girders in sequence [m]; > 0 with more than one span"}
+        girder_dx: {type: number, minimum: 0.01, maximum: 5, description: "girder element length [m]"}
+        diaphragm_x: {type: array, items: {type: number, minimum: 0}, description: "diaphragm positions on every span, from its start [m]; needs two girder lines"}
+        diaphragm_dx: {type: number, minimum: 0.01, maximum: 5, description: "diaphragm element length [m]"}
+        bearings_x: {type: array, minItems: 2, items: {type: number, minimum: 0}, description: "bearing positions on every span, from its start, ascending [m]; default both ends (inside them: overhangs)"}
+        output:
+          type: object
+          additionalProperties: false
+          description: "where the bridge and F-rail responses are recorded"
+          properties:
+            span: {type: integer, minimum: 0, description: "span index (0 = the first crossed)"}
+            line: {type: integer, minimum: 0, description: "girder line index (0 = the loaded track)"}
+            x: {type: number, minimum: 0, description: "from the span's start [m]; default its centre"}
+      dependentRequired: {diaphragm_x: [diaphragm_dx]}
+
+  models:
+    type: object
+    description: "a model: a structure entry and its track option"
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9]*(_[A-Za-z][A-Za-z0-9]*)*$"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [structure, track]
+      properties:
+        structure: {type: string, description: "an entry of structures"}
+        track: {enum: [f_rail, none], description: "f_rail: the F-rail of section track on every girder line; none: the magnets act on the girder"}
+        extra_dead_load: {type: number, minimum: 0, maximum: 5000, description: "non-structural mass on each girder [kg/m] (model B: the F-rail's)"}
+
   bridge:
     type: object
     additionalProperties: false
-    required: [span, track_spacing, E, nu, girder, model_B_extra_dead_load, diaphragm, mesh,
-               supports, restrain_in_plane, damping]
+    required: [E, nu, girder, diaphragm, supports, restrain_in_plane, damping]
     properties:
-      span: {type: number, minimum: 5, maximum: 200, description: "simply supported span [m]"}
-      track_spacing: {type: number, minimum: 2, maximum: 10, description: "distance between track centrelines = girder lines [m]"}
       E: {type: number, minimum: 1.0e+10, maximum: 1.0e+11, description: "concrete Young's modulus [Pa]"}
       nu: {type: number, minimum: 0, maximum: 0.5, description: "concrete Poisson ratio [-]"}
       girder:
@@ -31,30 +69,20 @@ properties:
           shear_area_vertical: {type: number, exclusiveMinimum: 0, description: "shear area for vertical shear [m^2]; a huge value gives Euler-Bernoulli"}
           shear_area_lateral: {type: number, exclusiveMinimum: 0, description: "shear area for lateral shear [m^2]"}
           polar_mass: {type: number, minimum: 0, maximum: 1.0e+6, description: "torsional mass moment per length [kg m^2/m]"}
-      model_B_extra_dead_load: {type: number, minimum: 0, maximum: 5000, description: "F-rail line mass lumped on each girder in model B [kg/m]"}
       diaphragm:
         type: object
         additionalProperties: false
-        required: [x, thickness, depth, density]
+        required: [thickness, depth, density]
         properties:
-          x: {type: array, minItems: 0, items: {type: number, minimum: 0}, description: "diaphragm positions along the span [m]"}
           thickness: {type: number, minimum: 0.05, maximum: 3, description: "diaphragm thickness along x [m]"}
           depth: {type: number, minimum: 0.05, maximum: 5, description: "effective vertical depth [m]"}
           density: {type: number, minimum: 1000, maximum: 10000, description: "density [kg/m^3]"}
-      mesh:
-        type: object
-        additionalProperties: false
-        required: [girder_dx, diaphragm_dx]
-        properties:
-          girder_dx: {type: number, minimum: 0.01, maximum: 5, description: "girder element length [m]"}
-          diaphragm_dx: {type: number, minimum: 0.01, maximum: 5, description: "diaphragm element length [m]"}
       supports:
         type: object
         additionalProperties: false
         required: [torsion_restrained]
         properties:
           torsion_restrained: {type: boolean, description: "torsional bearings at the girder ends"}
-          x: {type: array, minItems: 2, items: {type: number}, description: "bearing positions along every girder line [m], ascending; default [0, span]; more than two make a continuous girder"}
       restrain_in_plane: {type: boolean, description: "hold ux, uy, rz of girders and diaphragms (vertical study)"}
       damping:
         type: object
@@ -67,14 +95,14 @@ properties:
   track:
     type: object
     additionalProperties: false
-    required: [E_steel, nu_steel, density_steel, rail_x, rail_dx, support_spacing, I_rail_each,
+    required: [E_steel, nu_steel, density_steel, bed_end_distance, rail_dx, support_spacing, I_rail_each,
                A_rail_each, m_track, k_support, rail_height, fastener_damping, rail_ends,
                approach_length]
     properties:
       E_steel: {type: number, minimum: 1.0e+11, maximum: 3.0e+11, description: "F-rail Young's modulus [Pa]"}
       nu_steel: {type: number, minimum: 0, maximum: 0.5, description: "steel Poisson ratio [-]"}
       density_steel: {type: number, minimum: 1000, maximum: 20000, description: "steel density [kg/m^3]"}
-      rail_x: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0}, description: "start and end of the F-rail line [m]"}
+      bed_end_distance: {type: number, minimum: 0, maximum: 10, description: "first rail bed from each girder end [m]"}
       rail_dx: {type: number, minimum: 0.01, maximum: 2, description: "F-rail element length [m]"}
       support_spacing: {type: number, minimum: 0.3, maximum: 5, description: "rail bed (fastener) spacing [m]"}
       I_rail_each: {type: number, minimum: 1.0e-7, maximum: 1.0e-3, description: "second moment of one F-rail [m^4]"}
@@ -83,8 +111,8 @@ properties:
       k_support: {type: number, minimum: 1.0e+5, maximum: 1.0e+10, description: "fastener stiffness per rail bed per track [N/m]"}
       rail_height: {type: number, minimum: 0, maximum: 5, description: "drawing offset of the rail line [m]"}
       fastener_damping: {type: number, minimum: 0, maximum: 1.0e+6, description: "dashpot in parallel with each fastener spring, per rail bed per track [N s/m]; 0 = none"}
-      rail_ends: {enum: [free, continuous], description: "free: the F-rail ends on the span (rail_x); continuous: it runs on over rigid approach beds"}
-      approach_length: {type: number, minimum: 0, maximum: 50, description: "F-rail length beyond each end of rail_x with rail_ends continuous [m]"}
+      rail_ends: {enum: [free, continuous], description: "free: the F-rail ends on the structure, at its first and last rail bed; continuous: it runs on over rigid approach beds"}
+      approach_length: {type: number, minimum: 0, maximum: 50, description: "F-rail length beyond the first and last rail bed with rail_ends continuous [m]"}
 
   modal:
     type: object
@@ -181,7 +209,7 @@ properties:
       additionalProperties: false
       required: [model, speed_kmh]
       properties:
-        model: {type: string, description: "model variant: A (train-track-bridge), B (train-bridge) or a study variant"}
+        model: {type: string, description: "a model (an entry of models) or a model variant"}
         irregularity_seed: {type: integer, minimum: 0, description: "run on a random guideway profile with this seed"}
         speed_kmh: {type: number, minimum: 1, maximum: 600, description: "running speed [km/h]"}
         local_wavelengths: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "keep only the global modes plus the local modes nearest to these wavelengths [m]"}
@@ -283,7 +311,7 @@ properties:
       additionalProperties: false
       required: [base]
       properties:
-        base: {enum: [A, B], description: "the model the variant modifies"}
+        base: {type: string, description: "the model (an entry of models) the variant modifies"}
         bridge: {type: object, description: "overrides of the bridge section (same keys)"}
         track: {type: object, description: "overrides of the track section (same keys)"}
         train: {type: object, description: "overrides of the train section (same keys)"}
@@ -299,7 +327,7 @@ properties:
         additionalProperties: false
         required: [models, speeds_kmh]
         properties:
-          models: {type: array, items: {enum: [A, B]}, minItems: 1}
+          models: {type: array, items: {type: string}, minItems: 1, description: "entries of models"}
           speeds_kmh:
             oneOf:
               - {type: array, items: {type: number, minimum: 1, maximum: 600}, minItems: 1}
@@ -316,15 +344,23 @@ properties:
         additionalProperties: false
         required: [models, speed_kmh, seeds]
         properties:
-          models: {type: array, items: {enum: [A, B]}, minItems: 1}
+          models: {type: array, items: {type: string}, minItems: 1, description: "entries of models"}
           speed_kmh: {type: number, minimum: 1, maximum: 600, description: "speed [km/h]"}
           seeds: {type: array, items: {type: integer, minimum: 0}, minItems: 1, description: "profile seeds [-]"}
+      viaduct:
+        type: object
+        additionalProperties: false
+        required: [models, speeds_kmh]
+        description: "structures against speed: one run per model and speed"
+        properties:
+          models: {type: array, items: {type: string}, minItems: 1, description: "entries of models"}
+          speeds_kmh: {$ref: "#/properties/studies/properties/speed_sweep/properties/speeds_kmh"}
       track_parameters:
         type: object
         additionalProperties: false
         required: [model, speed_kmh, k_support, support_spacing]
         properties:
-          model: {enum: [A]}
+          model: {type: string, description: "a model with the F-rail (an entry of models)"}
           speed_kmh: {type: number, minimum: 1, maximum: 600, description: "speed [km/h]"}
           k_support: {type: array, items: {type: number, minimum: 1.0e+5, maximum: 1.0e+10}, minItems: 1, description: "fastener stiffnesses [N/m]"}
           support_spacing: {type: array, items: {type: number, minimum: 0.2, maximum: 5}, minItems: 1, description: "rail-bed spacings [m]"}

@@ -6,5 +6,4 @@ from maglev_bridge.pipeline.provenance import job
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):
     p = sm.params
-    v = p.sections
-    modal_stage(v["bridge"], v.get("track", {}), p.modal, v["base"], sm.output.npz, sm.output.csv)
+    modal_stage(p.sections, p.modal, sm.wildcards.model, sm.output.npz, sm.output.csv)

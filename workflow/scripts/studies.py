@@ -10,9 +10,14 @@ sm = snakemake  # noqa: F821 (snakemake is injected)
 def speed_sweep() -> dict:
     p = sm.params
     info = stages.speed_sweep_stage(
-        sm.input.metrics, sm.input.modal, p.bridge, p.track, p.train, sm.output.csv
+        sm.input.metrics, sm.input.modal, p.models, p.track, p.train, sm.output.csv
     )
     return {"marks": info["resonance"]}
+
+
+def viaduct() -> dict:
+    stages.structures_stage(sm.input.metrics, sm.params.models, sm.params.train, sm.output.csv)
+    return {}
 
 
 def irregularity_study() -> dict:
@@ -27,7 +32,7 @@ def track_parameters() -> dict:
     return {}
 
 
-TABLES = {f.__name__: f for f in (speed_sweep, irregularity_study, track_parameters)}
+TABLES = {f.__name__: f for f in (speed_sweep, irregularity_study, track_parameters, viaduct)}
 
 with job(sm):
     if sm.rule not in TABLES:

@@ -35,8 +35,8 @@ def study(
     t, nose = run["t"].astype(float), run["x_nose"].astype(float)
     dt = float(t[1] - t[0])
     kept = np.asarray(meta["modes"])
-    span, speed = meta["span"], meta["speed"]
-    masks = phase_masks(nose, span, meta["train_length"])
+    speed = meta["speed"]
+    masks = phase_masks(nose, meta["structure_length"], meta["train_length"])
     offsets = (
         np.asarray(meta["module_offsets"])[:, None] + np.asarray(meta["point_offsets"])[None, :]
     ).ravel()
@@ -46,10 +46,11 @@ def study(
     for k, target in enumerate(wavelengths):
         pair = mode_pair(basis, select_by_wavelength(basis, [target])[0])
         cols = np.array([int(np.flatnonzero(kept == m)[0]) for m in pair])
-        phi_mid = line_shape(basis, "rail", 0, np.array([span / 2]), pair)[0]
+        at = np.array([float(basis["output_x"])])
+        phi_mid = line_shape(basis, "rail", int(basis["output_line"]), at, pair)[0]
         acc = lowpass(-(phi_mid @ run["qdd"][cols].astype(float)), dt, cutoff)
         track = modal_track(
-            basis, pair[:1], damping, meta["magnet_length"], 0.01, span, meta["load_model"]
+            basis, pair[:1], damping, meta["magnet_length"], 0.01, meta["load_model"]
         )
         shapes = track.shapes_at(nose[:, None] + offsets[None, :])[..., 0]  # (n_t, n_pts)
         load = lowpass(-np.einsum("tj,jt->t", shapes, force), dt, cutoff)

@@ -1,10 +1,14 @@
-"""Study tables: the common metric columns per run, and the resonance speeds of eq. (10)."""
+"""Study tables: the common metric columns per run, the resonance speeds of eq. (10), and
+one structure's responses against another's."""
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 
 def resonance_speeds(
@@ -44,3 +48,32 @@ def metric_rows(metrics: list[dict[str, Any]], **extra: Any) -> list[dict[str, A
         row |= {c: m.get(c, np.nan) for c in SWEEP_COLUMNS}
         rows.append(row | extra)
     return rows
+
+
+def structure_ratios(
+    table: pd.DataFrame, other: str, reference: str, tolerances: dict[str, float]
+) -> pd.DataFrame:
+    """Per speed and metric of ``tolerances``: the value of model ``other`` over that of model
+    ``reference`` in a study table (one row per model and speed), and whether the change
+    exceeds the relative tolerance the paper's row of that metric is held to."""
+    a = table[table["model"] == other].set_index("speed_kmh")
+    b = table[table["model"] == reference].set_index("speed_kmh")
+    speeds = a.index.intersection(b.index)
+    if speeds.empty:
+        raise ValueError(f"models {other!r} and {reference!r} share no speed in the table")
+    rows = []
+    for metric, tol in tolerances.items():
+        for v in speeds:
+            ratio = a.loc[v, metric] / b.loc[v, metric]
+            rows.append(
+                {
+                    "metric": metric,
+                    "speed_kmh": v,
+                    reference: b.loc[v, metric],
+                    other: a.loc[v, metric],
+                    "ratio": ratio,
+                    "tolerance": tol,
+                    "beyond": bool(abs(ratio - 1) > tol),
+                }
+            )
+    return pd.DataFrame(rows)

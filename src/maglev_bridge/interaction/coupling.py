@@ -153,11 +153,11 @@ def simulate(
     name: str = "case",
     irregularity: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> History:
-    """Run the train over the span at ``speed`` [m/s]; histories with time on the last axis.
+    """Run the train over the structure at ``speed`` [m/s]; histories with time on the last axis.
     ``irregularity``: (x, r) table of the magnet-averaged guideway profile [m], upward positive,
     added to every gap (c = c0 + w + r - z_magnet)."""
     model = kernel_model(track, train, ctrl, sim)
-    n_steps = timestep.n_steps(track.span, train.length, speed, sim)
+    n_steps = timestep.n_steps(track.length, train.length, speed, sim)
     t_all = np.arange(n_steps + 1) * sim["dt"]
     nose_all = -sim["approach"] + speed * t_all
     nonzero = np.abs(track.table).max(axis=1) > 0
@@ -218,6 +218,6 @@ def warm_up(train: Train, ctrl: Controller, sim: dict[str, Any]) -> History:
         step=1.0,
         outputs={"bridge": np.array([amplitude])},
         modes=np.array([0]),
-        span=10.0,
+        length=10.0,
     )
     return simulate(track, train, ctrl, 50.0, sim, "warm-up")

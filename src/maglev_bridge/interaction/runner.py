@@ -3,8 +3,8 @@ assembled (the ``simulate`` stage, the sample batches of identification and UQ, 
 
 ``sections`` holds ``bridge``, ``track``, ``train``, ``electromagnet``, ``controller``,
 ``simulation`` and, for a case with ``irregularity_seed``, ``irregularity``. The run is refused
-(``SimulationError``) when the linearised coupled system with the train frozen on mid-span is
-unstable, before any step is taken.
+(``SimulationError``) when the linearised coupled system with the train frozen on the
+structure's centre is unstable, before any step is taken.
 """
 
 from __future__ import annotations
@@ -41,12 +41,13 @@ def case_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray
     return modes[basis["freq"][modes] <= case.get("f_max", np.inf)]
 
 
-def _profile(sections, seed, train, sim, speed) -> tuple[np.ndarray, np.ndarray]:
-    """(x, r): the magnet-averaged random guideway profile of seed ``seed``."""
-    cfg, span = sections["irregularity"], sections["bridge"]["span"]
+def _profile(sections, seed, train, sim, speed, length) -> tuple[np.ndarray, np.ndarray]:
+    """(x, r): the magnet-averaged random guideway profile of seed ``seed`` over a structure of
+    ``length`` [m]."""
+    cfg = sections["irregularity"]
     x = np.arange(
         -sim["approach"] - train.length - 1.0,
-        span + train.length + speed * (sim["free_vibration"] + 1) + 1,
+        length + train.length + speed * (sim["free_vibration"] + 1) + 1,
         cfg["grid_step"],
     )
     r = irregularity.magnet_profile(x, cfg, seed, train.magnet_length, start=-sim["approach"])
@@ -58,7 +59,7 @@ def _profile(sections, seed, train, sim, speed) -> tuple[np.ndarray, np.ndarray]
     return x, r
 
 
-def _guard(name, case, sim, freq, sections, train) -> timestep.RunSize:
+def _guard(name, case, sim, freq, sections, train, length) -> timestep.RunSize:
     """Refuse a run whose dt cannot resolve its kept modes or its observer, or whose histories
     exceed ``simulation.memory_limit`` (``timestep``), before any step is taken."""
     guard = sim["dt_guard"]
@@ -69,7 +70,7 @@ def _guard(name, case, sim, freq, sections, train) -> timestep.RunSize:
     problems = timestep.check(sim["dt"], key, bounds)
     if problems:
         raise timestep.TimeStepError(f"case {name}: " + "; ".join(problems))
-    steps = timestep.n_steps(sections["bridge"]["span"], train.length, case["speed_kmh"] / 3.6, sim)
+    steps = timestep.n_steps(length, train.length, case["speed_kmh"] / 3.6, sim)
     size = timestep.RunSize(steps, sim["output_stride"], len(freq), train.n_points, train.n_modules)
     too_big = timestep.memory_problem(name, size, sim["memory_limit"])
     if too_big:
@@ -77,9 +78,9 @@ def _guard(name, case, sim, freq, sections, train) -> timestep.RunSize:
     return size
 
 
-def _stability(train, ctrl, track, span: float) -> dict[str, Any]:
-    """Linear stability of the coupled system with the train frozen, centred on the span."""
-    frozen_nose = span / 2 + train.length / 2
+def _stability(train, ctrl, track) -> dict[str, Any]:
+    """Linear stability of the coupled system with the train frozen, centred on the structure."""
+    frozen_nose = track.length / 2 + train.length / 2
     P = track.shapes_at(train.point_x(frozen_nose))
     p = coupled_poles(train, ctrl, P, track.omega, track.damping)
     return {
@@ -106,7 +107,8 @@ def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -
         "n_modes": len(track.modes),
         "modes": track.modes,
         "freq_modes": basis["freq"][track.modes],
-        "span": bridge["span"],
+        "structure_length": track.length,
+        "output_x": float(basis["output_x"]),
         "static_force": train.static_force,
         "c0": ctrl.c0,
         "i0": ctrl.i0,
@@ -153,11 +155,11 @@ def run_case(
     fastener = sections["track"]["fastener_damping"] if basis["springs"].size else 0.0
     modes = case_modes(basis, case)
     track = modal_track(
-        basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"], bridge["span"],
+        basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"],
         load_model=em["load_model"], fastener_damping=fastener,
     )  # fmt: skip
-    size = _guard(name, case, sim, basis["freq"][modes], sections, train)
-    stability = _stability(train, ctrl, track, bridge["span"])
+    size = _guard(name, case, sim, basis["freq"][modes], sections, train, track.length)
+    stability = _stability(train, ctrl, track)
     log.info(
         "%s: model %s, %.1f km/h, %d modes (%d local), %s load; coupled system %s, "
         "least-damped mode %.2f Hz with damping ratio %.2f %%",
@@ -173,7 +175,7 @@ def run_case(
             f"{100 * stability['least_damped_zeta']:.2f} %)"
         )
     seed, speed = case.get("irregularity_seed"), case["speed_kmh"] / 3.6
-    profile = None if seed is None else _profile(sections, seed, train, sim, speed)
+    profile = None if seed is None else _profile(sections, seed, train, sim, speed, track.length)
     t0 = time.perf_counter()
     history = simulate(track, train, ctrl, speed, sim, name, irregularity=profile)
     seconds = time.perf_counter() - t0

@@ -12,8 +12,7 @@ from functools import partial
 from pathlib import Path
 
 from ..interaction.runner import run_case, run_sections
-from ..structure.bridge import build_mesh
-from ..structure.modes import extract
+from ..structure.bridge import model_basis
 from . import config as cfg
 
 CONFIG = Path(__file__).resolve().parents[3] / "workflow" / "config" / "config.yaml"
@@ -38,10 +37,9 @@ def main(argv: list[str] | None = None) -> None:
     sections = run_sections(c)
     print(f"{'stage':<22}{'best [s]':>10}{'steps/s':>12}")
     for model in ("A", "B"):
-        mesh = build_mesh(c["bridge"], c["track"], model)
         modal = c["modal"]
         seconds, basis = best_of(
-            args.repeat, partial(extract, mesh, modal["f_max"], modal["local_energy_share"])
+            args.repeat, partial(model_basis, c, model, modal["f_max"], modal["local_energy_share"])
         )
         print(f"{'modal ' + model:<22}{seconds:>10.3f}{'':>12}")
         case = {"model": model, "speed_kmh": 100.0}

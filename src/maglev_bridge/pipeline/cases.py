@@ -1,16 +1,17 @@
 """Parameter studies as config entries: expansion into model variants and cases.
 
-A *model variant* is a named modal basis: a base model (A or B) plus overrides of the ``bridge``,
+A *model variant* is a named modal basis: a base model (an entry of ``models``: a structure and
+its track option) plus overrides of the ``bridge``,
 ``track``, ``train``, ``electromagnet`` and ``controller`` sections. A *case* runs a variant at
 a speed, optionally on an irregular guideway.
 ``expand`` turns the ``studies`` section into variants and cases (named after their parameters)
 and merges them with the config's own ``cases``; a case that two studies share (``A_100``) is run
 once. Names:
 
-* speed sweep: ``{model}_{speed_kmh}``;
+* speed sweep and structures against speed (``viaduct``): ``{model}_{speed_kmh}``;
 * irregularity: ``{model}_{speed_kmh}_r{seed}``;
-* track parameters: variants ``A_k{k_support in MN/m}`` and ``A_s{support spacing in m}``, cases
-  ``{variant}_{speed_kmh}``.
+* track parameters: variants ``{model}_k{k_support in MN/m}`` and ``{model}_s{support spacing
+  in m}``, cases ``{variant}_{speed_kmh}``.
 
 The config's own ``variants`` section adds named variants by hand, so a new study can be plain
 config entries (variants and cases) plus one rule that collects their metrics.
@@ -20,8 +21,6 @@ from __future__ import annotations
 
 import copy
 from typing import Any
-
-import numpy as np
 
 
 def merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
@@ -43,18 +42,16 @@ def speeds(spec: dict[str, float] | list[float]) -> list[float]:
     return [float(spec["start"] + k * spec["step"]) for k in range(n + 1)]
 
 
-def spacing_overrides(spacing: float, first: float, span: float, girder_dx: float) -> dict:
-    """Track overrides for another rail-bed spacing: beds at first + k spacing within the span,
-    eight F-rail elements per bay; every bed must fall on a girder node."""
-    n_bays = int(np.floor((span - 2 * first) / spacing + 1e-9))
-    last = first + n_bays * spacing
-    for x in (first, spacing):
-        if abs(x / girder_dx - round(x / girder_dx)) > 1e-9:
-            raise ValueError(
-                f"studies.track_parameters.support_spacing: {spacing} m puts rail "
-                f"beds off the {girder_dx} m girder mesh"
-            )
-    return {"support_spacing": spacing, "rail_x": [first, round(last, 9)], "rail_dx": spacing / 8}
+def spacing_overrides(spacing: float, girder_dx: float) -> dict:
+    """Track overrides for another rail-bed spacing: eight F-rail elements per bay (the beds
+    follow from ``track.bed_end_distance``, ``structure.bridge.bed_pieces``); every bed must
+    fall on a girder node."""
+    if abs(spacing / girder_dx - round(spacing / girder_dx)) > 1e-9:
+        raise ValueError(
+            f"studies.track_parameters.support_spacing: {spacing} m puts rail "
+            f"beds off the {girder_dx} m girder mesh"
+        )
+    return {"support_spacing": spacing, "rail_dx": spacing / 8}
 
 
 def _name(x: float) -> str:
@@ -64,15 +61,16 @@ def _name(x: float) -> str:
 def expand(config: dict[str, Any]) -> tuple[dict[str, dict], dict[str, dict]]:
     """(variants, cases): variants map name -> {base, bridge, track} overrides; cases map name ->
     case entry (model = a variant name)."""
-    variants: dict[str, dict] = {"A": {"base": "A"}, "B": {"base": "B"}}
+    variants: dict[str, dict] = {m: {"base": m} for m in config["models"]}
     variants |= copy.deepcopy(config.get("variants", {}))  # user-defined model variants
     cases: dict[str, dict] = {}
     studies = config.get("studies", {})
-    if "speed_sweep" in studies:
-        s = studies["speed_sweep"]
-        for model in s["models"]:
-            for v in speeds(s["speeds_kmh"]):
-                cases[f"{model}_{_name(v)}"] = {"model": model, "speed_kmh": v}
+    for sweep in ("speed_sweep", "viaduct"):  # models x speeds
+        if sweep in studies:
+            s = studies[sweep]
+            for model in s["models"]:
+                for v in speeds(s["speeds_kmh"]):
+                    cases[f"{model}_{_name(v)}"] = {"model": model, "speed_kmh": v}
     if "irregularity" in studies:
         s = studies["irregularity"]
         for model in s["models"]:
@@ -109,16 +107,18 @@ IDENTIFIED = "id"  # suffix of the identified variants: A_id, B_id
 def identified_cases(
     config: dict[str, Any], cases: dict[str, dict]
 ) -> tuple[dict[str, dict], dict[str, dict]]:
-    """Variants ``A_id`` / ``B_id`` (the identified set of ``identification.identified`` applied
-    to models A and B) and the paper's cases on them (``A_100`` -> ``A_id_100``)."""
+    """Variants ``{model}_id`` (the identified set of ``identification.identified`` applied to
+    each model of the paper's cases) and the paper's cases on them (``A_100`` -> ``A_id_100``)."""
     from ..analysis.identification import apply, unknowns
 
     spec = unknowns(config["identification"]["unknowns"])
     full = apply(config, config["identification"]["identified"], spec)
     sections = {key: full[key] for key in VARIANT_SECTIONS}
-    variants = {f"{m}_{IDENTIFIED}": {"base": m} | copy.deepcopy(sections) for m in ("A", "B")}
+    names = paper_case_names(config)
+    models = dict.fromkeys(cases[name]["model"] for name in names)
+    variants = {f"{m}_{IDENTIFIED}": {"base": m} | copy.deepcopy(sections) for m in models}
     out = {}
-    for name in paper_case_names(config):
+    for name in names:
         case = cases[name]
         model = f"{case['model']}_{IDENTIFIED}"
         out[identified_name(name, case["model"])] = case | {"model": model}
@@ -150,13 +150,37 @@ def variant_sections(
     }
 
 
+def modal_sections(config: dict[str, Any], variants: dict[str, dict], name: str) -> dict:
+    """What the modal basis of a variant reads (``structure.bridge.build``): its model and
+    structure entries, ``bridge`` without the Rayleigh damping and, with the F-rail, ``track``
+    without the fastener dashpots (neither shapes a mode: they enter the coupled run,
+    tests/physics/test_modal.py)."""
+    from ..structure.bridge import with_track
+
+    sections = variant_sections(config, variants, name)
+    model = config["models"][sections["base"]]
+    out = {"model": model, "structure": config["structures"][model["structure"]]}
+    out["bridge"] = {k: v for k, v in sections["bridge"].items() if k != "damping"}
+    if with_track(model):
+        out["track"] = {k: v for k, v in sections["track"].items() if k != "fastener_damping"}
+    return out
+
+
+def structure_length(config: dict[str, Any], variants: dict[str, dict], name: str) -> float:
+    """Length [m] of the structure a variant's train crosses."""
+    from ..structure import bridge
+
+    model = config["models"][variants[name]["base"]]
+    return bridge.structure_length(config["structures"][model["structure"]])
+
+
 def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict) -> dict:
     """Every section a coupled run of ``case`` reads (``runner.run_case``): ``track`` only
     for a model with the F-rail, ``irregularity`` only for a case with ``irregularity_seed``."""
-    from ..structure.bridge import read_sections
+    from ..structure.bridge import with_track
 
     sections = variant_sections(config, variants, case["model"])
-    if "track" not in read_sections(sections.pop("base")):
+    if not with_track(config["models"][sections.pop("base")]):
         del sections["track"]  # a model without F-rail reads no track section
     sections["simulation"] = config["simulation"]
     if case.get("irregularity_seed") is not None:
@@ -166,7 +190,7 @@ def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict)
 
 def track_parameter_variants(config: dict[str, Any]) -> dict[str, dict]:
     """The variants of the track-parameter study only (the base model for the default values,
-    ``A_k{MN/m}`` and ``A_s{m}`` for the others), in the study's order."""
+    ``{model}_k{MN/m}`` and ``{model}_s{m}`` for the others), in the study's order."""
     s, track = config["studies"]["track_parameters"], config["track"]
     base = s["model"]
     out: dict[str, dict] = {}
@@ -177,12 +201,8 @@ def track_parameter_variants(config: dict[str, Any]) -> dict[str, dict]:
         )
     for spacing in s["support_spacing"]:
         name = base if spacing == track["support_spacing"] else f"{base}_s{_name(spacing)}"
-        overrides = spacing_overrides(
-            spacing,
-            track["rail_x"][0],
-            config["bridge"]["span"],
-            config["bridge"]["mesh"]["girder_dx"],
-        )
+        structure = config["structures"][config["models"][base]["structure"]]
+        overrides = spacing_overrides(spacing, structure["girder_dx"])
         out.setdefault(name, {"base": base} | ({} if name == base else {"track": overrides}))
     return out
 

@@ -98,20 +98,57 @@ def validate(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> dict[s
 
 def _case_messages(config: dict[str, Any]) -> list[str]:
     """Problems of the expanded variants and cases, each naming its key: dangling references,
-    span-dependent geometry that does not fit the span, duplicates, a time step that cannot
+    geometry that does not fit its structure, duplicates, a time step that cannot
     resolve the run, histories that would not fit in ``simulation.memory_limit``."""
     from .cases import expand
     from .guards import problems
 
+    bad = _model_references(config)
+    if bad:
+        return bad
     variants, cases = expand(config)
     return _references(config, variants, cases) or problems(config, variants, cases)
+
+
+def _model_references(config: dict[str, Any]) -> list[str]:
+    """Every model's structure must be an entry of ``structures``, every variant's base and
+    every study's model an entry of ``models`` (the track-parameter study's with the F-rail)."""
+    models, structures = config["models"], config["structures"]
+    bad = [
+        f"config key 'models.{m}.structure': {e['structure']!r} is not an entry of "
+        f"structures (known: {sorted(structures)})"
+        for m, e in models.items()
+        if e["structure"] not in structures
+    ]
+    bad += [
+        f"config key 'variants.{v}.base': {e['base']!r} is not an entry of models "
+        f"(known: {sorted(models)})"
+        for v, e in config.get("variants", {}).items()
+        if e["base"] not in models
+    ]
+    for study, spec in config.get("studies", {}).items():
+        for key, value in spec.items():
+            if key in ("model", "models"):
+                bad += [
+                    f"config key 'studies.{study}.{key}': {m!r} is not an entry of models "
+                    f"(known: {sorted(models)})"
+                    for m in ([value] if key == "model" else value)
+                    if m not in models
+                ]
+    tp = config.get("studies", {}).get("track_parameters")
+    if tp and tp["model"] in models and models[tp["model"]]["track"] != "f_rail":
+        bad.append(
+            f"config key 'studies.track_parameters.model': {tp['model']!r} has no F-rail "
+            "(models.<name>.track: none)"
+        )
+    return bad
 
 
 def _references(
     config: dict[str, Any], variants: dict[str, dict], expanded: dict[str, dict]
 ) -> list[str]:
     """Cases used by the ``paper`` section must exist (in ``cases`` or made by a study), and
-    every case's model must be A, B or a study's model variant."""
+    every case's model must be a model or a study's model variant."""
     cases = set(expanded)
     bad_models = [
         f"config key 'cases.{c}.model': {v['model']!r} is not a model variant "

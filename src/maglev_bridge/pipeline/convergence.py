@@ -19,8 +19,7 @@ from ..analysis import identification as ident
 from ..analysis import metrics
 from ..interaction import timestep
 from ..interaction.runner import run_case, run_sections
-from ..structure.bridge import build_mesh
-from ..structure.modes import extract
+from ..structure.bridge import model_basis
 from . import io
 
 COLUMNS = ("bridge_acc80_max", "rail_acc80_max", "bridge_defl_max")
@@ -38,11 +37,7 @@ def convergence_stage(
         dt = cfg["simulation"]["dt"]
         for model, path in modal_npzs.items():
             basis = io.load_npz(path)[0]
-            wide = extract(
-                build_mesh(cfg["bridge"], cfg["track"], model),
-                f_max_check,
-                cfg["modal"]["local_energy_share"],
-            )
+            wide = model_basis(cfg, model, f_max_check, cfg["modal"]["local_energy_share"])
             trials = [(2 * dt, basis, cfg["modal"]["f_max"]), (dt, basis, cfg["modal"]["f_max"])]
             trials += [(dt / 2, basis, cfg["modal"]["f_max"]), (dt, wide, f_max_check)]
             for step, b, f_max in trials:

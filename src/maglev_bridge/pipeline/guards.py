@@ -1,5 +1,6 @@
 """Refusals that need the physics, run on every expanded variant and case when the config is
-validated (``config.validate``), before any job: span-dependent geometry, train gains,
+validated (``config.validate``), before any job: the geometry of every structure and its
+F-rail, train gains,
 duplicates, the time step and the memory of each run (``timestep``). Each message names the
 config key a user edits.
 """
@@ -13,10 +14,10 @@ from ..analysis.compare import MEASURES
 from ..analysis.identification import set_key
 from ..interaction import timestep
 from ..interaction.stability import coupled_poles
-from ..structure.bridge import geometry_problems
+from ..structure.bridge import geometry_problems, with_track
 from ..vehicle.control import build_controller
 from ..vehicle.train import build_train
-from .cases import case_sections, variant_sections
+from .cases import case_sections, structure_length, variant_sections
 from .config import SCHEMA, schema_messages
 
 
@@ -39,16 +40,29 @@ def _where(config: dict[str, Any], variant: str, section: str, key: str) -> str:
 
 
 def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
-    """Span-dependent geometry of every variant (``structure.bridge.geometry_problems``)."""
+    """The geometry of every variant's structure and F-rail
+    (``structure.bridge.geometry_problems``), and a model without the F-rail on girders in
+    sequence (its magnets would act on the joint gaps)."""
     out = []
     for name in variants:
         s = variant_sections(config, variants, name)
-        out += [
-            f"config key '{_where(config, name, section, key)}'"
-            + (f" (variant {name})" if name not in ("A", "B") else "")
-            + f": {text}"
-            for section, key, text in geometry_problems(s["bridge"], s["track"], s["base"])
-        ]
+        model = config["models"][s["base"]]
+        where = f"structures.{model['structure']}"
+        structure = config["structures"][model["structure"]]
+        track = s["track"] if with_track(model) else None
+        for key, text in geometry_problems(structure, track):
+            section, _, rest = key.partition(".")
+            key = _where(config, name, section, rest) if section == "track" else f"{where}.{key}"
+            out.append(
+                f"config key '{key}'"
+                + (f" (variant {name})" if name not in config["models"] else "")
+                + f": {text}"
+            )
+        if track is None and len(structure["spans"]) > 1:
+            out.append(
+                f"config key 'models.{s['base']}.track': a model without the F-rail on "
+                f"{where} (girders in sequence) would load the joint gaps; use track: f_rail"
+            )
     return list(dict.fromkeys(out))
 
 
@@ -93,22 +107,26 @@ def _run_size_messages(
     out = timestep.case_messages(config, cases, observers)
     limit = config["simulation"]["memory_limit"]
     for name, case in cases.items():
-        size = run_size(case, sections[name], n_modes=0)
+        length = structure_length(config, variants, case["model"])
+        size = run_size(case, sections[name], 0, length)
         too_big = timestep.memory_problem(name, size, limit, "at least ")
         if too_big:
             out.append(f"config key 'cases.{name}': {too_big} (bridge modes not yet counted)")
     return out
 
 
-def run_size(case: dict[str, Any], sections: dict[str, dict[str, Any]], n_modes: int):
-    """``timestep.RunSize`` of one case with ``n_modes`` bridge modes (without the lead-in of a
-    continuous rail, which the run adds and checks exactly)."""
+def run_size(
+    case: dict[str, Any], sections: dict[str, dict[str, Any]], n_modes: int, length: float
+):
+    """``timestep.RunSize`` of one case with ``n_modes`` bridge modes on a structure of
+    ``length`` [m] (without the lead-in of a continuous rail, which the run adds and checks
+    exactly)."""
     sim = sections["simulation"] | {k: case[k] for k in ("dt", "output_stride") if k in case}
     if case.get("irregularity_seed") is not None:
         sim = sim | {"approach": sections["irregularity"]["approach"]}
     train = build_train(sections["train"])
     speed = case["speed_kmh"] / 3.6
-    steps = timestep.n_steps(sections["bridge"]["span"], train.length, speed, sim)
+    steps = timestep.n_steps(length, train.length, speed, sim)
     return timestep.RunSize(steps, sim["output_stride"], n_modes, train.n_points, train.n_modules)
 
 
@@ -125,7 +143,7 @@ def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list
         if key in seen:
             continue
         seen.add(key)
-        where = "controller" if name in ("A", "B") else f"variants.{name}"
+        where = "controller" if name in config["models"] else f"variants.{name}"
         try:
             train = build_train(s["train"])
             ctrl = build_controller(s["electromagnet"], s["controller"], train.static_force)
@@ -170,7 +188,7 @@ def identification_messages(config: dict[str, Any], schema_path: Any = None) -> 
                 break
             detail = "; ".join(schema_messages(trial, schema_path or SCHEMA))
             if not detail:  # a sample there must pass the time-step guard too
-                probe = {"probe": {"model": "A", "speed_kmh": ident["speed_kmh"]}}
+                probe = {"probe": {"speed_kmh": ident["speed_kmh"]}}  # any model: dt only
                 detail = "; ".join(timestep.case_messages(trial, probe))
             if detail:
                 problems.append(f"config key '{where}': value {v!r} at {u['key']}: {detail}")

@@ -10,28 +10,32 @@ import numpy as np
 import pandas as pd
 
 from ..structure import modes
-from ..structure.bridge import build_mesh
+from ..structure.bridge import build
+from ..structure.description import mesh as build_mesh
 from . import io
 from .log import log
 
 
 def modal_stage(
-    bridge: dict[str, Any],
-    track: dict[str, Any],
+    sections: dict[str, Any],
     modal_cfg: dict[str, Any],
     model: str,
     npz: str | Path,
     csv: str | Path,
 ) -> dict[str, Any]:
-    """Build model A or B, extract its modes to ``f_max``, write the basis and the mode table."""
+    """Build a model variant from its sections (``bridge.build``: model and structure entries,
+    ``bridge``, ``track``), extract its modes to ``f_max``, write the basis and the mode
+    table."""
     t0 = time.perf_counter()
-    mesh = build_mesh(bridge, track, model)
+    structure = build(sections)
+    mesh = build_mesh(structure)
     counts = mesh.element_counts()
     log.info(
         "model %s: %s elements (%s), %d nodes", model, counts["total"], counts, len(mesh.nodes)
     )
     try:
-        basis = modes.extract(mesh, modal_cfg["f_max"], modal_cfg["local_energy_share"])
+        share = modal_cfg["local_energy_share"]
+        basis = modes.extract(mesh, modal_cfg["f_max"], share, structure.output)
     except modes.ModalError as e:
         raise modes.ModalError(
             f"model {model}: {e} (check the stiffnesses of the bridge and track sections and "
@@ -55,8 +59,7 @@ def modal_stage(
         "n_free_dofs": int((~mesh.fixed).sum()),
         "f_max": modal_cfg["f_max"],
         "local_energy_share": modal_cfg["local_energy_share"],
-        "bridge": bridge,
-        "track": track,
+        **sections,
     }
     io.save_npz(npz, basis, meta)
     table = pd.DataFrame(

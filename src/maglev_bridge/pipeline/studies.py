@@ -1,4 +1,5 @@
-"""Stages of the study rules: speed sweep, random irregularity, track parameters, any set."""
+"""Stages of the study rules: speed sweep, random irregularity, track parameters, structures
+against speed, any set."""
 
 from __future__ import annotations
 
@@ -9,34 +10,74 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import studies
-from ..structure.bridge import build_mesh
+from ..structure.bridge import build, with_track
+from ..structure.description import mesh
 from ..structure.static import uniform_line_load
 from ..vehicle.train import build_train
 from . import io
 from .log import log
 
 
+def static_deflection(sections: dict[str, Any], q: float) -> float:
+    """Static deflection [m] at a model's output point under a uniform load ``q`` [N/m] over
+    its loaded line (the F-rail, or the girder without one); ``sections`` as
+    ``structure.bridge.model_sections``."""
+    structure = build(sections)
+    line, x = structure.output
+    loaded = f"rail_{line}" if with_track(sections["model"]) else f"girder_{line}"
+    return uniform_line_load(mesh(structure), loaded, q, x)[f"girder_{line}"]
+
+
+def sweep_table(
+    metric_jsons: list[str | Path], models: dict[str, dict[str, Any]], train_cfg: dict[str, Any]
+) -> pd.DataFrame:
+    """Responses per model and speed, with the dynamic amplification factor DAF = max dynamic
+    / static deflection at the output point under the uniform train load (``models``: the
+    ``model_sections`` of each model)."""
+    train = build_train(train_cfg)
+    q = 4 * train.static_force / train.module_pitch
+    static = {name: static_deflection(s, q) for name, s in models.items()}
+    rows = studies.metric_rows([io.load_json(p) for p in metric_jsons])
+    table = pd.DataFrame(rows).sort_values(["model", "speed_kmh"], key=_model_order(models))
+    table.insert(4, "static_defl", table["model"].map(static))
+    table.insert(5, "daf", table["bridge_defl_max"] / table["static_defl"])
+    return table
+
+
+def _model_order(models: dict[str, Any]):
+    """Sort key: models in the study's order, speeds ascending."""
+    order = {m: k for k, m in enumerate(models)}
+    return lambda col: col.map(order) if col.name == "model" else col
+
+
+def structures_stage(
+    metric_jsons: list[str | Path],
+    models: dict[str, dict[str, Any]],
+    train_cfg: dict[str, Any],
+    csv: str | Path,
+) -> None:
+    """Structures against speed (study ``viaduct``): ``sweep_table`` plus each structure's
+    length and spans."""
+    table = sweep_table(metric_jsons, models, train_cfg)
+    spans = {m: s["structure"]["spans"] for m, s in models.items()}
+    table.insert(3, "n_spans", table["model"].map(lambda m: len(spans[m])))
+    table.insert(4, "span_m", table["model"].map(lambda m: spans[m][0]))
+    io.save_table(csv, table)
+    log.info("structures against speed: %d runs of %s", len(table), ", ".join(models))
+
+
 def speed_sweep_stage(
     metric_jsons: list[str | Path],
     modal_json: str | Path,
-    bridge: dict[str, Any],
+    models: dict[str, dict[str, Any]],
     track: dict[str, Any],
     train_cfg: dict[str, Any],
     csv: str | Path,
 ) -> dict[str, Any]:
-    """Speed sweep: responses against speed, with the dynamic amplification factor
-    DAF = max dynamic / static mid-span deflection under the uniform train load."""
+    """Speed sweep: ``sweep_table``, and the resonance speeds of eq. (10) in its range."""
     train = build_train(train_cfg)
-    q = 4 * train.static_force / train.module_pitch
-    static = {}
-    for model in ("A", "B"):
-        mesh = build_mesh(bridge, track, model)
-        line = "rail_0" if model == "A" else "girder_0"
-        static[model] = uniform_line_load(mesh, line, q, bridge["span"] / 2)["girder_0"]
-    rows = studies.metric_rows([io.load_json(p) for p in metric_jsons])
-    table = pd.DataFrame(rows).sort_values(["model", "speed_kmh"])
-    table.insert(4, "static_defl", table["model"].map(static))
-    table.insert(5, "daf", table["bridge_defl_max"] / table["static_defl"])
+    table = sweep_table(metric_jsons, models, train_cfg)
+    static = dict(zip(table["model"], table["static_defl"], strict=True))
     io.save_table(csv, table)
     m = io.load_json(modal_json)
     local = float(np.median([v["freq"] for v in m["local"].values()]))

@@ -87,6 +87,7 @@ FIGURES: dict[str, FigureSpec] = {
         "plotting.design_chart",
         "study",
     ),
+    "viaduct": FigureSpec("study_viaduct", "study_figures.structures_vs_speed", group="study"),
     # any study table as bars per case: a rule sets params figure="case_chart", columns, scales
     "case_chart": FigureSpec("", "study_figures.case_chart", "plotting.case_bars", "any"),
 }

@@ -22,9 +22,9 @@ ACC_AMP = "amplitude [m/s$^2$]"
 
 
 def phases(run: Run) -> dict[str, tuple[float, float]]:
-    """Times at which the train enters, covers and leaves the span."""
+    """Times at which the train enters, covers and leaves the structure."""
     a, meta = run
-    return phase_times(a["t"], a["x_nose"], meta["span"], meta["train_length"])
+    return phase_times(a["t"], a["x_nose"], meta["structure_length"], meta["train_length"])
 
 
 def time_step(run: Run) -> float:

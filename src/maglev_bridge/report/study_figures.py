@@ -1,5 +1,6 @@
-"""Data of the study figures (speed sweep, random irregularity, track parameters) and of the
-forest plot of the UQ: loaded tables in, the keyword arguments of ``plotting`` out."""
+"""Data of the study figures (speed sweep, random irregularity, track parameters, structures
+against speed) and of the forest plot of the UQ: loaded tables in, the keyword arguments of
+``plotting`` out."""
 
 from __future__ import annotations
 
@@ -13,10 +14,10 @@ if TYPE_CHECKING:
 ACC = "acc. [m/s$^2$]"
 
 
-def _by_model(table: pd.DataFrame, column: str, scale=1.0, models=("A", "B"), what="bridge"):
-    """(speed [km/h], value, label) per model that has the column."""
+def _by_model(table: pd.DataFrame, column: str, scale=1.0, what="bridge"):
+    """(speed [km/h], value, label) per model of the table (in its order) that has the column."""
     lines = []
-    for m in models:
+    for m in dict.fromkeys(table["model"]):
         t = table[table["model"] == m]
         if t[column].notna().any():
             lines.append(
@@ -30,7 +31,7 @@ def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, 
     t = csv
 
     def rail(column):
-        return _by_model(t, column, models=("A",), what="F-rail")
+        return _by_model(t, column, what="F-rail")
 
     rows = [
         {
@@ -65,6 +66,38 @@ def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, 
     ]
     for r in rows[1:]:
         r["vlines"] = [(v, "") for v, _ in marks]
+    return {"rows": rows, "xlabel": "speed [km/h]", "height": 1.75}
+
+
+def structures_vs_speed(csv: pd.DataFrame) -> dict[str, Any]:
+    """Study ``viaduct``: each structure's responses at its output point against speed."""
+    t = csv
+    rows = [
+        {
+            "lines": _by_model(t, "bridge_defl_max", 1e3),
+            "ylabel": "max deflection [mm]",
+            "title": "bridge deflection at the output point",
+        },
+        {
+            "lines": _by_model(t, "bridge_acc20_max")
+            + _by_model(t, "rail_acc20_max", what="F-rail"),
+            "ylabel": ACC,
+            "title": "max acceleration, 20 Hz low-pass",
+            "logy": True,
+        },
+        {
+            "lines": _by_model(t, "bridge_acc80_max")
+            + _by_model(t, "rail_acc80_max", what="F-rail"),
+            "ylabel": ACC,
+            "title": "max acceleration, 80 Hz low-pass",
+            "logy": True,
+        },
+        {
+            "lines": _by_model(t, "force_std", what="force"),
+            "ylabel": "std [N]",
+            "title": "suspension-force fluctuation (leading point)",
+        },
+    ]
     return {"rows": rows, "xlabel": "speed [km/h]", "height": 1.75}
 
 

@@ -1,23 +1,33 @@
-"""The paper's twin box-girder bridge, with (model A) or without (model B) the F-rail track, as a
-``description.Structure`` built from the config sections, and the checks of its positions.
+"""Structures and models described in the config, as ``description.Structure``: the girder
+lines of an entry of ``structures`` (its spans, joints, diaphragms, bearings and output point)
+with the sections of ``bridge``, and, for a model whose ``track`` is ``f_rail``, the F-rail of
+``track`` on every girder line; the checks of their positions.
 
-Geometry (model-reference §3.2): x along the span, y across, z up. Two girder lines at
-y = -s/2 (track 0) and y = +s/2 (track 1), s = track spacing, meshed at ``girder_dx``;
-transverse diaphragms at the config's x positions, meshed at ``diaphragm_dx``; in model A
-one merged F-rail line per track over ``rail_x`` at ``rail_dx``, tied to the coincident girder
-node by a uz-only spring (COMBIN14, with an optional dashpot in parallel: rail-pad damping) at
-every rail bed. With the default config: 382 elements in B and 744 in A, as the paper reports.
-With ``rail_ends: continuous`` the F-rail runs on ``approach_length`` beyond both ends of
-``rail_x``, its beds off the span on rigid ground (fixed nodes), as guideways are laid, so the
-free rail ends lie on the approaches, not on the span.
+A structure entry (``structures.<name>``, all lengths in m, x of a member measured from the
+start of its span): ``girder_lines_y`` (one girder line per track, at these y), ``spans`` (the
+girders in sequence, simply supported on their own bearings), ``joint_gap`` (the gap between
+two girders; no element crosses it), ``girder_dx``, ``diaphragm_x`` and ``diaphragm_dx``
+(transverse plates between neighbouring girder lines, on every span), ``bearings_x`` (default:
+both ends of every span; inside them an overhang) and ``output`` (``span``, ``line`` and ``x``,
+default the span's centre: where the bridge and F-rail responses are recorded).
 
-Restraints: the girders are simply supported with torsional bearings (uz, uy, rx held at
-both ends, ux at x = 0), as §10 of the model reference requires; ``supports.x`` moves or adds
-bearings (a continuous girder over several spans). The study is vertical, so the
-F-rail line keeps only (uz, ry); with ``restrain_in_plane`` the girders and diaphragms keep only
-the out-of-plane grillage DOFs (uz, rx, ry) as well. Every member lies in the plane z = 0 with
-symmetric sections, so in-plane and out-of-plane motions decouple exactly: the restraint removes
-the lateral and axial modes and changes no vertical mode.
+A model entry (``models.<name>``): ``structure``, ``track`` (``f_rail`` or ``none``) and
+``extra_dead_load`` [kg/m on each girder] (model B lumps the F-rail's mass there). On each span
+the rail beds lie at ``track.bed_end_distance + k track.support_spacing`` from its start, the
+last as near the same distance from its end as the spacing allows (``bed_pieces``); the F-rail
+runs from the first bed of the first span to the last bed of the last, continuously over the
+joints, meshed at ``track.rail_dx`` (a joint bay at the nearest whole number of elements), with
+free ends, or with ``rail_ends: continuous`` on ``approach_length`` more at each end over beds
+on rigid ground (fixed nodes), as guideways are laid.
+The paper's bridge (ref §3.2) is entry ``twin_box_25``: with the default config 382
+elements in B and 744 in A, as the paper reports.
+
+Restraints: every girder is simply supported with torsional bearings (uz, uy, rx held at every
+bearing, ux at the first of each span), as §10 of the model reference requires. The study is
+vertical, so the F-rail line keeps only (uz, ry); with ``bridge.restrain_in_plane`` the girders
+and diaphragms keep only the out-of-plane grillage DOFs (uz, rx, ry) as well. Every member lies
+in the plane z = 0 with symmetric sections, so in-plane and out-of-plane motions decouple
+exactly: the restraint removes the lateral and axial modes and changes no vertical mode.
 """
 
 from __future__ import annotations
@@ -30,13 +40,18 @@ from .assembly import Mesh
 from .description import Beds, Cross, Line, Structure, Support, mesh
 from .elements import Section
 
-MODELS = ("A", "B")
-WITH_TRACK = ("A",)  # the models whose structure carries the F-rail (and reads section track)
+F_RAIL = "f_rail"  # the track option of a model whose structure carries the F-rail
+TRACK_OPTIONS = (F_RAIL, "none")
 
 
-def read_sections(model: str) -> tuple[str, ...]:
-    """The config sections ``describe`` reads for ``model``."""
-    return ("bridge", "track") if model in WITH_TRACK else ("bridge",)
+def with_track(model: dict[str, Any]) -> bool:
+    """Whether a model entry carries the F-rail (and reads section ``track``)."""
+    return model["track"] == F_RAIL
+
+
+def read_sections(model: dict[str, Any]) -> tuple[str, ...]:
+    """The config sections ``describe`` reads for a model entry (besides its structure)."""
+    return ("bridge", "track") if with_track(model) else ("bridge",)
 
 
 def _grid(start: float, stop: float, dx: float, what: str) -> np.ndarray:
@@ -113,115 +128,268 @@ def _on_grid(x: float, dx: float) -> bool:
     return abs(x / dx - round(x / dx)) < 1e-9
 
 
-def geometry_problems(
-    bridge: dict[str, Any], track: dict[str, Any], model: str
-) -> list[tuple[str, str, str]]:
-    """(section, key, problem) of every span-dependent position that does not fit the
-    structure, found before any mesh is built: the diaphragms must lie on the span, on girder
-    nodes, with one on each bearing (ref §3.2: six at 5 m on 25 m); in model A the F-rail
-    (free ends) must lie on the span, leave less than two rail-bed spacings bare at either end,
-    and every rail bed must fall on a girder node and an F-rail node."""
-    span, dx = bridge["span"], bridge["mesh"]["girder_dx"]
-    out = []
-    if not _on_grid(span, dx):
-        out.append(("bridge", "span", f"{span} m is not a multiple of mesh.girder_dx = {dx} m"))
-    xd = sorted(bridge["diaphragm"]["x"])
-    off = [x for x in xd if x < -1e-9 or x > span + 1e-9 or not _on_grid(x, dx)]
-    if off:
-        out.append(("bridge", "diaphragm.x", f"{off} m: not on a girder node of the {span} m span"))
-    if not xd or abs(xd[0]) > 1e-9 or abs(xd[-1] - span) > 1e-9:
-        out.append(
-            (
-                "bridge",
-                "diaphragm.x",
-                f"{xd} m: needs a diaphragm on each bearing, at 0 and at the span {span} m "
-                "(bridge.span)",
-            )
-        )
-    xs = bridge["supports"].get("x", [0.0, span])
-    if any(x < -1e-9 or x > span + 1e-9 or not _on_grid(x, dx) for x in xs) or xs != sorted(xs):
-        out.append(
-            (
-                "bridge",
-                "supports.x",
-                f"{xs} m: bearings must be ascending girder nodes on the {span} m span",
-            )
-        )
-    return out + (rail_problems(track, span, dx) if model == "A" else [])
+def span_starts(structure: dict[str, Any]) -> list[float]:
+    """x [m] where each span's girder begins: the spans in sequence, ``joint_gap`` apart."""
+    gap = structure.get("joint_gap", 0.0)
+    starts = [0.0]
+    for length in structure["spans"][:-1]:
+        starts.append(round(starts[-1] + length + gap, 9))
+    return starts
 
 
-def rail_problems(track: dict[str, Any], span: float, dx: float) -> list[tuple[str, str, str]]:
-    """The F-rail (free ends) on the span, less than two rail-bed spacings bare at either end,
-    every rail bed on a girder node (mesh ``dx``) and an F-rail node."""
+def structure_length(structure: dict[str, Any]) -> float:
+    """x [m] of the end of the last girder (the first begins at 0): the length a train crosses."""
+    return span_starts(structure)[-1] + structure["spans"][-1]
+
+
+def output_point(structure: dict[str, Any]) -> tuple[int, float]:
+    """(girder line, x [m]) of the recorded responses: ``output`` of the entry."""
+    out = structure["output"]
+    k = out.get("span", 0)
+    return out.get("line", 0), span_starts(structure)[k] + out.get("x", structure["spans"][k] / 2)
+
+
+def _bearings(structure: dict[str, Any], length: float) -> list[float]:
+    return list(structure.get("bearings_x", [0.0, length]))
+
+
+def bed_pieces(structure: dict[str, Any], track: dict[str, Any]) -> list[tuple[float, float]]:
+    """(first, last) rail-bed x [m] on each span: the first ``bed_end_distance`` from its start,
+    then the whole number of bed spacings nearest to the same distance from its end (as nearly
+    centred as the spacing allows)."""
+    d, s = track["bed_end_distance"], track["support_spacing"]
     out = []
-    (x0, x1), s, rdx = track["rail_x"], track["support_spacing"], track["rail_dx"]
-    if not 0 <= x0 < x1 <= span:
-        return [
-            ("track", "rail_x", f"[{x0}, {x1}] m does not lie on the {span} m span (bridge.span)")
-        ]
-    bare = max(x0, span - x1)
-    if bare >= 2 * s:
-        out.append(
-            (
-                "track",
-                "rail_x",
-                f"[{x0}, {x1}] m leaves {bare:g} m of the {span} m span (bridge.span) without "
-                f"F-rail at one end, two rail-bed spacings ({2 * s:g} m) or more: set "
-                "track.rail_x for this span",
-            )
-        )
-    if not _on_grid(x1 - x0, s):
-        out.append(("track", "rail_x", f"length {x1 - x0:g} m is not a multiple of {s} m"))
-    if not (_on_grid(x0, dx) and _on_grid(s, dx)):
-        out.append(
-            ("track", "support_spacing", f"rail beds at {x0} + k {s} m miss the {dx} m girder mesh")
-        )
-    if not _on_grid(s, rdx):
-        out.append(("track", "rail_dx", f"{rdx} m does not divide the bed spacing {s} m"))
+    for x0, length in zip(span_starts(structure), structure["spans"], strict=True):
+        n = round((length - 2 * d) / s)
+        out.append((round(x0 + d, 9), round(x0 + d + n * s, 9)))
     return out
 
 
-def supports(bridge: dict[str, Any], n_lines: int) -> list[Support]:
-    """Bearings of every girder line at ``supports.x`` (default: both ends): uy and uz held,
-    rx with torsional bearings, ux at the first (the fixed bearing)."""
-    xs = bridge["supports"].get("x", [0.0, bridge["span"]])
-    held = ("uy", "uz", "rx") if bridge["supports"]["torsion_restrained"] else ("uy", "uz")
+def geometry_problems(
+    structure: dict[str, Any], track: dict[str, Any] | None
+) -> list[tuple[str, str]]:
+    """(key, problem) of every position of a structure entry (and, with ``track``, of its
+    F-rail) that does not fit, found before any mesh is built; the key is relative to the
+    entry, or ``track.<key>``. Refused: a span off the girder mesh, joints without a gap, a
+    diaphragm off its span or its girder nodes or missing on a bearing (ref §3.2: six at 5 m
+    on 25 m), transverse members with one girder line, a bearing off its span or its nodes,
+    an output point off the structure, and for the F-rail a span with no rail bed on it (the
+    rail would leave that girder), rail beds off the girder or F-rail nodes, or two bed
+    spacings or more bare at a girder end."""
+    spans, dx = structure["spans"], structure["girder_dx"]
+    out = [
+        ("spans", f"{L} m is not a multiple of girder_dx = {dx} m")
+        for L in spans
+        if not _on_grid(L, dx)
+    ]
+    if len(spans) > 1 and not structure.get("joint_gap", 0.0) > 0:
+        out.append(
+            (
+                "joint_gap",
+                f"{structure.get('joint_gap', 0.0)} m: {len(spans)} girders in sequence need a "
+                "gap > 0 between them",
+            )
+        )
+    xd = sorted(structure.get("diaphragm_x", []))
+    n_lines = len(structure["girder_lines_y"])
+    if xd and n_lines < 2:
+        out.append(
+            (
+                "diaphragm_x",
+                f"{xd} m: one girder line has no transverse members (give [] or a second line)",
+            )
+        )
+    for L in dict.fromkeys(spans):
+        off = [x for x in xd if x < -1e-9 or x > L + 1e-9 or not _on_grid(x, dx)]
+        if off:
+            out.append(("diaphragm_x", f"{off} m: not on a girder node of the {L} m span"))
+        bearings = _bearings(structure, L)
+        if n_lines > 1 and not all(any(abs(x - b) < 1e-9 for x in xd) for b in bearings):
+            out.append(
+                (
+                    "diaphragm_x",
+                    f"{xd} m: needs a diaphragm on each bearing {bearings} m of the {L} m span",
+                )
+            )
+        if (
+            any(x < -1e-9 or x > L + 1e-9 or not _on_grid(x, dx) for x in bearings)
+            or bearings != sorted(bearings)
+            or len(bearings) < 2
+        ):
+            out.append(
+                (
+                    "bearings_x",
+                    f"{bearings} m: bearings must be two or more ascending girder nodes on the "
+                    f"{L} m span",
+                )
+            )
+    o = structure["output"]
+    k, line = o.get("span", 0), o.get("line", 0)
+    if not 0 <= k < len(spans) or not 0 <= line < n_lines:
+        out.append(
+            (
+                "output",
+                f"span {k}, line {line}: off the structure, which has spans 0..{len(spans) - 1} "
+                f"and girder lines 0..{n_lines - 1}",
+            )
+        )
+    elif not -1e-9 <= o.get("x", spans[k] / 2) <= spans[k] + 1e-9:
+        out.append(("output.x", f"{o['x']} m is off the {spans[k]} m span {k}"))
+    return out + (rail_problems(structure, track) if track is not None else [])
+
+
+def rail_problems(structure: dict[str, Any], track: dict[str, Any]) -> list[tuple[str, str]]:
+    """The F-rail's beds on every span, on its girder and F-rail nodes, at most two bed
+    spacings bare at a girder end."""
+    out = []
+    d, s, rdx, dx = (
+        track["bed_end_distance"],
+        track["support_spacing"],
+        track["rail_dx"],
+        structure["girder_dx"],
+    )
+    for L, (first, last), x0 in zip(
+        structure["spans"], bed_pieces(structure, track), span_starts(structure), strict=True
+    ):
+        if last < first:
+            out.append(
+                (
+                    "track.bed_end_distance",
+                    f"{d} m from both ends leaves no rail bed on the {L} m span at x = {x0} m: "
+                    "the F-rail would leave that girder",
+                )
+            )
+            continue
+        bare = x0 + L - last
+        if bare < -1e-9:
+            out.append(
+                (
+                    "track.bed_end_distance",
+                    f"puts the last rail bed at {last:g} m, beyond the end of the {L} m span "
+                    f"at {x0 + L:g} m: the F-rail would leave that girder",
+                )
+            )
+        elif bare >= 2 * s:
+            out.append(
+                (
+                    "track.bed_end_distance",
+                    f"leaves {bare:g} m of the {L} m span without F-rail at its end, two rail-bed "
+                    f"spacings ({2 * s:g} m) or more",
+                )
+            )
+    if not (_on_grid(d, dx) and _on_grid(s, dx)):
+        out.append(
+            (
+                "track.support_spacing",
+                f"rail beds at {d} + k {s} m from a span's start miss the {dx} m girder mesh "
+                "(girder_dx)",
+            )
+        )
+    if not _on_grid(s, rdx):
+        out.append(("track.rail_dx", f"{rdx} m does not divide the bed spacing {s} m"))
+    return out
+
+
+def _rail_x(structure: dict[str, Any], track: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
+    """(F-rail node x, rail-bed x): each span's beds meshed at ``rail_dx``, joint bays at the
+    nearest whole number of elements, approaches on with ``rail_ends: continuous``."""
+    pieces = bed_pieces(structure, track)
+    if track.get("rail_ends", "free") == "continuous":  # on over rigid approach beds
+        on = track["approach_length"]
+        pieces[0] = (pieces[0][0] - on, pieces[0][1])
+        pieces[-1] = (pieces[-1][0], pieces[-1][1] + on)
+    rail, beds = [], []
+    for i, (first, last) in enumerate(pieces):
+        if i:
+            bay = first - pieces[i - 1][1]
+            n = max(1, round(bay / track["rail_dx"]))
+            rail.append(np.linspace(pieces[i - 1][1], first, n + 1)[1:-1])
+        rail.append(_grid(first, last, track["rail_dx"], "F-rail"))
+        beds.append(_grid(first, last, track["support_spacing"], "F-rail supports"))
+    return np.concatenate(rail), np.concatenate(beds)
+
+
+def supports(structure: dict[str, Any], torsion_restrained: bool) -> list[Support]:
+    """Bearings of every girder line on every span at ``bearings_x`` (default: both ends): uy
+    and uz held, rx with torsional bearings, ux at the first of each span (its fixed bearing)."""
+    held = ("uy", "uz", "rx") if torsion_restrained else ("uy", "uz")
     return [
-        Support(k, float(x), (("ux",) if i == 0 else ()) + held)
-        for k in range(n_lines)
-        for i, x in enumerate(xs)
+        Support(k, x0 + float(x), (("ux",) if i == 0 else ()) + held)
+        for k in range(len(structure["girder_lines_y"]))
+        for x0, L in zip(span_starts(structure), structure["spans"], strict=True)
+        for i, x in enumerate(_bearings(structure, L))
     ]
 
 
-def describe(bridge: dict[str, Any], track: dict[str, Any], model: str) -> Structure:
-    """The paper's bridge as a ``description.Structure``: model ``A`` (train-track-bridge) or
-    ``B`` (train-bridge, the F-rail's mass lumped on the girders) from config sections."""
-    if model not in MODELS:
-        raise ValueError(f"model must be one of {MODELS}, got {model!r}")
-    span, spacing = bridge["span"], bridge["track_spacing"]
-    x_g = _grid(0.0, span, bridge["mesh"]["girder_dx"], "girder")
-    y_lines = [-spacing / 2, spacing / 2]
-    extra = bridge["model_B_extra_dead_load"] if model == "B" else 0.0
-    girder = girder_section(bridge, extra)
-    lines = [Line("girder", x_g, y, 0.0, girder) for y in y_lines]
-    y_d = _grid(y_lines[0], y_lines[1], bridge["mesh"]["diaphragm_dx"], "diaphragm")[1:-1]
-    dia = diaphragm_section(bridge)
-    crosses = [Cross(float(x), (0, 1), y_d, dia) for x in bridge["diaphragm"]["x"]]
+def describe(
+    structure: dict[str, Any],
+    bridge: dict[str, Any],
+    track: dict[str, Any] | None = None,
+    extra_dead_load: float = 0.0,
+) -> Structure:
+    """A structure entry as a ``description.Structure``: its girder lines with the sections of
+    ``bridge`` (plus ``extra_dead_load`` [kg/m]), and the F-rail of ``track`` unless None."""
+    dx, y_lines = structure["girder_dx"], structure["girder_lines_y"]
+    starts = span_starts(structure)
+    x_g = np.concatenate(
+        [_grid(x0, x0 + L, dx, "girder") for x0, L in zip(starts, structure["spans"], strict=True)]
+    )
+    gap = structure.get("joint_gap", 0.0)
+    joints = tuple(x0 - gap / 2 for x0 in starts[1:])
+    girder = girder_section(bridge, extra_dead_load)
+    lines = [Line("girder", x_g, float(y), 0.0, girder, joints) for y in y_lines]
+    crosses = []
+    if len(y_lines) > 1:
+        dia = diaphragm_section(bridge)
+        for a in range(len(y_lines) - 1):
+            y_d = _grid(y_lines[a], y_lines[a + 1], structure["diaphragm_dx"], "diaphragm")[1:-1]
+            crosses += [
+                Cross(x0 + float(x), (a, a + 1), y_d, dia)
+                for x0 in starts
+                for x in structure.get("diaphragm_x", [])
+            ]
     beds = []
-    if model in WITH_TRACK:
-        x0, x1 = track["rail_x"]
-        if track.get("rail_ends", "free") == "continuous":  # on over rigid approach beds
-            x0, x1 = x0 - track["approach_length"], x1 + track["approach_length"]
-        x_r = _grid(x0, x1, track["rail_dx"], "F-rail")
-        x_s = _grid(x0, x1, track["support_spacing"], "F-rail supports")
+    if track is not None:
+        x_r, x_s = _rail_x(structure, track)
         rail = rail_section(track)
-        lines += [Line("rail", x_r, y, track["rail_height"], rail) for y in y_lines]
+        lines += [Line("rail", x_r, float(y), track["rail_height"], rail) for y in y_lines]
         k, c = track["k_support"], track.get("fastener_damping", 0.0)
         beds = [Beds(j, j, x_s, k, c) for j in range(len(y_lines))]
     planar = bridge["restrain_in_plane"]
-    return Structure(lines, supports(bridge, len(y_lines)), crosses, beds, planar)
+    bearings = supports(structure, bridge["supports"]["torsion_restrained"])
+    return Structure(lines, bearings, crosses, beds, planar, output_point(structure))
 
 
-def build_mesh(bridge: dict[str, Any], track: dict[str, Any], model: str) -> Mesh:
-    """FE mesh of model ``A`` or ``B`` from config sections (``describe``, then ``mesh``)."""
-    return mesh(describe(bridge, track, model))
+def model_sections(config: dict[str, Any], model: str) -> dict[str, Any]:
+    """What ``build`` reads for a model of the config's ``models``: its entry, its structure
+    entry, ``bridge`` and (with the F-rail) ``track``."""
+    if model not in config["models"]:
+        raise ValueError(
+            f"model {model!r} is not an entry of models (known: {sorted(config['models'])})"
+        )
+    entry = config["models"][model]
+    return {"model": entry, "structure": config["structures"][entry["structure"]]} | {
+        key: config[key] for key in read_sections(entry)
+    }
+
+
+def build(sections: dict[str, Any]) -> Structure:
+    """The ``description.Structure`` of ``model_sections``' output."""
+    m = sections["model"]
+    track = sections["track"] if with_track(m) else None
+    return describe(sections["structure"], sections["bridge"], track, m.get("extra_dead_load", 0.0))
+
+
+def build_mesh(config: dict[str, Any], model: str) -> Mesh:
+    """FE mesh of a model of the config (``model_sections``, ``build``, then ``mesh``)."""
+    return mesh(build(model_sections(config, model)))
+
+
+def model_basis(
+    config: dict[str, Any], model: str, f_max: float, local_share: float
+) -> dict[str, Any]:
+    """Modal basis (``modes.extract``) of a model of the config, with its output point."""
+    from .modes import extract
+
+    s = build(model_sections(config, model))
+    return extract(mesh(s), f_max, local_share, s.output)

@@ -27,13 +27,23 @@ RAIL_HELD = [DOF_NAMES.index(d) for d in ("ux", "uy", "rx", "rz")]  # a rail kee
 
 @dataclass(frozen=True)
 class Line:
-    """A beam line along x: nodes at ``x`` [m], at (``y``, ``z``) [m]."""
+    """A beam line along x: nodes at ``x`` [m] (ascending), at (``y``, ``z``) [m]; no element
+    crosses a ``joints`` position [m] (the gap between two simply supported girders)."""
 
     kind: str  # "girder" or "rail"
     x: np.ndarray
     y: float
     z: float
     section: Section
+    joints: tuple[float, ...] = ()
+
+    def elements(self) -> np.ndarray:
+        """Node pairs (i, i + 1) joined by an element: every neighbour pair not across a joint."""
+        i = np.arange(len(self.x) - 1)
+        across = np.zeros(len(i), dtype=bool)
+        for xj in self.joints:
+            across |= (self.x[:-1] < xj) & (self.x[1:] > xj)
+        return np.column_stack([i, i + 1])[~across]
 
 
 @dataclass(frozen=True)
@@ -72,13 +82,15 @@ class Support:
 
 @dataclass(frozen=True)
 class Structure:
-    """Members of a structure; ``mesh`` builds its FE mesh."""
+    """Members of a structure; ``mesh`` builds its FE mesh. ``output`` is the point whose
+    response a run records: (girder line index, x [m]), the F-rail above it when there is one."""
 
     lines: list[Line]
     supports: list[Support]
     crosses: list[Cross] = field(default_factory=list)
     beds: list[Beds] = field(default_factory=list)
     planar: bool = True
+    output: tuple[int, float] = (0, 0.0)
 
     def of_kind(self, kind: str) -> list[Line]:
         return [line for line in self.lines if line.kind == kind]
@@ -111,13 +123,21 @@ class _Builder:
         self.nodes.append(xyz)
         return np.arange(start, start + len(xyz))
 
-    def add_line(self, idx: np.ndarray, section: Section, group: str) -> None:
+    def add_line(
+        self, idx: np.ndarray, section: Section, group: str, pairs: np.ndarray | None = None
+    ) -> None:
+        """Elements between ``idx[pairs]`` (default: every neighbour pair)."""
         if section not in self.sections:
             self.sections.append(section)
         if group not in self.groups:
             self.groups.append(group)
         s, g = self.sections.index(section), self.groups.index(group)
-        self.beams.extend((a, b, s, g) for a, b in zip(idx[:-1], idx[1:], strict=True))
+        pairs = (
+            np.column_stack([np.arange(len(idx) - 1), np.arange(1, len(idx))])
+            if pairs is None
+            else pairs
+        )
+        self.beams.extend((idx[a], idx[b], s, g) for a, b in pairs)
 
 
 def _line_nodes(b: _Builder, line: Line) -> np.ndarray:
@@ -175,14 +195,14 @@ def mesh(s: Structure) -> Mesh:
     b, sets = _Builder(), {}
     for k, line in enumerate(s.of_kind("girder")):
         sets[f"girder_{k}"] = _line_nodes(b, line)
-        b.add_line(sets[f"girder_{k}"], line.section, "girder")
+        b.add_line(sets[f"girder_{k}"], line.section, "girder", line.elements())
     _crosses(b, s, sets)
     ground_x = _ground_x(s)
     if s.of_kind("rail"):
         sets["ground"] = b.add_nodes(np.column_stack([ground_x, np.zeros((len(ground_x), 2))]))
     for k, line in enumerate(s.of_kind("rail")):
         sets[f"rail_{k}"] = _line_nodes(b, line)
-        b.add_line(sets[f"rail_{k}"], line.section, "rail")
+        b.add_line(sets[f"rail_{k}"], line.section, "rail", line.elements())
     _beds(b, s, sets, ground_x)
     beams = np.array(b.beams, dtype=int).reshape(-1, 4)
     springs = np.array([sp[:2] for sp in b.springs], dtype=int).reshape(-1, 2)

@@ -138,21 +138,32 @@ def line_shapes(mesh: Mesh, phi: np.ndarray, kind: str) -> dict[str, np.ndarray]
     }
 
 
-def extract(mesh: Mesh, f_max: float, local_share: float) -> dict[str, Any]:
+def extract(
+    mesh: Mesh, f_max: float, local_share: float, output: tuple[int, float] | None = None
+) -> dict[str, Any]:
     """Modal basis of a structure mesh, with classification; arrays for ``io.save_npz``.
 
     Shapes: phi_girder_uz / _ry (n_girders, n_x_girder, n_mode); phi_rail_uz / _ry (n_rails,
     n_x_rail, n_mode), empty without a rail; freq, modal_mass, rail_share, wavelength (n_mode,);
     spring_delta (n_spring, n_mode), the stretch of every spring (upper minus lower node uz),
-    which projects discrete fastener dampers into the modes (``track.fastener_damping_matrix``).
+    which projects discrete fastener dampers into the modes (``track.fastener_damping_matrix``);
+    ``output_line``, ``output_x``: the structure's output point (``description.Structure``;
+    default: the centre of girder line 0);
+    ``length``: x of the last girder node, the length a train crosses from x = 0.
     """
     freq, phi, M = canonical_modes(mesh, f_max)
     girders = mesh.lines("girder")
+    if output is None:
+        x0 = mesh.nodes[girders[0], 0]
+        output = (0, 0.5 * (x0.min() + x0.max()))
     out: dict[str, Any] = {
         "freq": freq,
         "modal_mass": np.einsum("im,im->m", phi, M @ phi),
         "x_girder": mesh.nodes[girders[0], 0],
         "y_lines": mesh.nodes[[g[0] for g in girders], 1],
+        "output_line": np.array(output[0]),
+        "output_x": np.array(float(output[1])),
+        "length": np.array(float(mesh.nodes[girders[0], 0].max())),
     }
     out |= line_shapes(mesh, phi, "girder") | line_shapes(mesh, phi, "rail")
     return (

@@ -37,7 +37,7 @@ class ModalTrack:
     step: float  # table step [m]
     outputs: dict[str, np.ndarray]  # name -> (n_modes,) shape at an output point
     modes: np.ndarray  # indices into the modal basis
-    span: float  # [m]
+    length: float  # of the structure the train crosses, from x = 0 [m]
 
     @property
     def proportional(self) -> bool:
@@ -89,19 +89,19 @@ def modal_track(
     damping: dict[str, Any],
     magnet_length: float,
     step: float,
-    span: float,
     load_model: str = "spread",
     fastener_damping: float = 0.0,
 ) -> ModalTrack:
-    """Assemble the modal track-bridge for the coupling from a modal basis (track 0 loaded);
-    ``fastener_damping`` [N s/m per fastener] adds discrete rail-pad dashpots."""
+    """Assemble the modal track-bridge for the coupling from a modal basis (track 0 loaded),
+    its outputs at the basis' output point (``output_line``, ``output_x``; the F-rail above
+    it when there is one); ``fastener_damping`` [N s/m per fastener] adds rail-pad dashpots."""
     line = loaded_line(basis)
     omega = 2 * np.pi * basis["freq"][modes]
     x_first, step, table = shape_table(basis, line, 0, modes, magnet_length, step, load_model)
-    mid = np.array([span / 2])
-    outputs = {"bridge": line_shape(basis, "girder", 0, mid, modes)[0]}
+    k, at = int(basis["output_line"]), np.array([float(basis["output_x"])])
+    outputs = {"bridge": line_shape(basis, "girder", k, at, modes)[0]}
     if line == "rail":
-        outputs["rail"] = line_shape(basis, "rail", 0, mid, modes)[0]
+        outputs["rail"] = line_shape(basis, "rail", k, at, modes)[0]
     zeta = rayleigh_damping(omega, damping["zeta"], tuple(damping["f_pair"]))
     C = np.diag(2 * zeta * omega)
     if fastener_damping:
@@ -115,5 +115,5 @@ def modal_track(
         step=step,
         outputs=outputs,
         modes=modes,
-        span=span,
+        length=float(basis["length"]),
     )
