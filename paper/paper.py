@@ -231,12 +231,12 @@ display(Markdown(
     f"{A['force_local_prominence']:.1f}x its neighbourhood)."))
 figure("fig11_force_gap", "Fig. 11. Suspension force and gap in time.")
 figure("fig12_force_spectra", "Fig. 12. Spectra of the suspension force.")
-cont_path = RES / "metrics/A_cont_100.json"
-if have("metrics/A_cont_100.json"):
+rail_ends_case = cfg["paper"].get("rail_ends_case")
+if rail_ends_case and have(f"metrics/{rail_ends_case}.json"):
     from maglev_bridge.structure.bridge import bed_pieces
 
     rail_ends = bed_pieces(st, cfg["track"])[0]
-    cont = io.load_json(cont_path)
+    cont = io.load_json(RES / f"metrics/{rail_ends_case}.json")
     display(Markdown(
         f"**Rail ends.** The FE model's F-rail ends at {rail_ends[0]:g} and "
         f"{rail_ends[1]:g} m on the span (the {paper('elements_A')} elements imply it). Run again with the rail continuing over rigid approach beds "
@@ -404,6 +404,17 @@ if have("studies/viaduct.csv"):
                            for m, r in spans.iterrows())
                + "): bridge and F-rail responses at each structure's output point and the "
                "leading point's suspension-force fluctuation.")
+
+# any other study of the catalogue the config runs: its table and its figure, captioned there
+from maglev_bridge.catalogue import STUDIES
+
+for name in cfg.get("studies", {}):
+    if name not in ("speed_sweep", "irregularity", "track_parameters", "viaduct") and have(
+            f"studies/{name}.csv"):
+        display(Markdown(f"**Study `{name}`** (`results/studies/{name}.csv`)."))
+        table(pd.read_csv(studies_dir / f"{name}.csv"))
+        figure(STUDIES[name].stem, STUDIES[name].caption)
+
 
 # %% [markdown]
 # ## 8. What the paper leaves open

@@ -2,6 +2,7 @@
 refused before any job with the key named, the memory of a run from its size, canonical modes,
 and result files that fail with their path and the rule that makes them."""
 
+import json
 import math
 import subprocess
 import sys
@@ -340,8 +341,19 @@ def test_negative_stiffness_is_refused_naming_the_model(tmp_path, config):
     assert not (tmp_path / "A.npz").exists()
 
 
-def test_result_files_fail_with_path_and_rule(tmp_path):
+def test_result_files_fail_with_path_and_rule(tmp_path, monkeypatch):
+    """In a job, the rule that makes an input comes from the job's provenance (the manifest it
+    expects); outside one, from the manifest that lists the file; a file no job made names
+    no rule."""
+    from maglev_bridge.pipeline import provenance as prov
+
     modal_dir = tmp_path / "results/modal"
+    expects = {
+        str(modal_dir / "B.npz"): prov.manifest_path("modal", {"model": "B"}),
+        str(tmp_path / "results/sim/X.npz"): prov.manifest_path("simulate", {"case": "X"}),
+    }
+    inputs = {path: {"manifest": m, "fingerprint": "0"} for path, m in expects.items()}
+    monkeypatch.setattr(io, "PRODUCERS", prov.producers({"inputs": inputs}))
     good = modal_dir / "A.npz"
     io.save_npz(good, {"freq": np.arange(3.0)})
     assert io.load_npz(good)[1]["format"] == io.FORMAT
@@ -359,9 +371,17 @@ def test_result_files_fail_with_path_and_rule(tmp_path):
     js = tmp_path / "results/metrics/A_100.json"
     js.parent.mkdir(parents=True)
     js.write_text('{"a": 1,')
+    with pytest.raises(
+        io.InputFileError, match=r"A_100\.json: truncated .*; rerun the step that makes it"
+    ):
+        io.load_json(js)  # no job and no manifest names it
+    manifests = tmp_path / "results/provenance"
+    record = {"rule": "metrics", "outputs": {js.as_posix(): {"bytes": 9, "sha256": "0"}}}
+    (manifests / "metrics").mkdir(parents=True)
+    (manifests / "metrics/case-A_100.json").write_text(json.dumps(record))
+    monkeypatch.setattr(io, "MANIFESTS", manifests)
     with pytest.raises(io.InputFileError, match=r"A_100\.json: truncated .*rule `metrics`"):
         io.load_json(js)
-    assert io.producer("results/identification/design/3.csv") == "identification_design"
-    assert io.producer("results/identification/fit.csv") == "identify"
-    assert io.producer("results/studies/convergence.csv") == "convergence"
-    assert io.producer("results/metrics/modal.json") == "modal_summary"
+    assert prov.producers({"inputs": {"x": {"manifest": prov.manifest_path("compare", {})}}}) == {
+        "x": "compare"
+    }

@@ -109,3 +109,25 @@ def test_user_variants_join_the_expansion_and_are_validated(config):
     cfg["variants"]["A_z3"]["base"] = "C"
     with pytest.raises(ConfigError, match="variants.A_z3.base"):
         validate(cfg)
+
+
+def test_structure_ratios_flag_what_exceeds_the_tolerance():
+    """Viaduct over single span per speed; a change of exactly the tolerance is not beyond it,
+    one just past it is; models without a common speed are refused naming both."""
+    import pandas as pd
+
+    from maglev_bridge.analysis.studies import structure_ratios
+
+    table = pd.DataFrame(
+        {
+            "model": ["one", "one", "three", "three"],
+            "speed_kmh": [80.0, 100.0, 80.0, 100.0],
+            "rail_acc80_max": [0.5, 0.5, 0.375, 0.25],  # ratios 0.75 and 0.5, exact in binary
+        }
+    )
+    r = structure_ratios(table, "three", "one", {"rail_acc80_max": 0.25})
+    assert list(r["ratio"]) == pytest.approx([0.75, 0.5])
+    assert list(r["beyond"]) == [False, True]
+    assert list(r["one"]) == [0.5, 0.5] and list(r["three"]) == [0.375, 0.25]
+    with pytest.raises(ValueError, match="models 'three' and 'none' share no speed"):
+        structure_ratios(table, "three", "none", {"rail_acc80_max": 0.25})

@@ -229,6 +229,7 @@ metrics:                        # post-processing (maglev_bridge.analysis.metric
 paper:                          # which cases the regenerated paper reads
   cases: {A: A_100, B: B_100}   # published: seed, models A and B at 100 km/h
   local_study_case: A_100       # published: seed Figs. 14-15 come from the model A run
+  rail_ends_case: A_cont_100    # assumed: model A with the F-rail continuous over approach beds (Fig. 11 for both rail ends)
   local_wavelengths: [7.2, 6.0, 4.2]   # m; published: seed Figs. 13-16
   single_mode_cases: {"7.2": A_100_L7.2, "6.0": A_100_L6.0, "4.2": A_100_L4.2}   # published: seed Fig. 16
   fig14_wavelengths: [7.2, 4.2]  # m; published: seed Fig. 14 shows the 7.2 and 4.2 m modes

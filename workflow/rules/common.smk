@@ -22,10 +22,11 @@ from maglev_bridge.pipeline.cases import variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.guards import run_size
+from maglev_bridge.catalogue import PAPER, STUDIES
 from maglev_bridge.pipeline import provenance as prov
 from maglev_bridge.structure.bridge import model_sections as bridge_model_sections
 from snakemake.iocontainers import Wildcards
-from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS, stems as figure_stems
+from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS
 
 validate_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
 
@@ -155,6 +156,16 @@ def study_cases(study):
     return _study_cases(config, study) if study in config.get("studies", {}) else []
 
 
+PAPER_MODELS = list(dict.fromkeys(CASE_TABLE[c]["model"] for c in config["paper"]["cases"].values()))
+
+
+def built_from(models):
+    """The ``models`` and ``structures`` entries that build ``models`` (and no other)."""
+    entries = {m: config["models"][m] for m in models}
+    return {"models": entries,
+            "structures": {e["structure"]: config["structures"][e["structure"]] for e in entries.values()}}
+
+
 def study_models(study):
     """What a model of a study is built from (``structure.bridge.model_sections``), per model."""
     spec = config.get("studies", {}).get(study, {})
@@ -162,11 +173,9 @@ def study_models(study):
 
 
 def study_targets():
-    """Table and figure of every study in the config (the figure named by its rule)."""
-    rule_of = {"speed_sweep": "speed_sweep", "irregularity": "irregularity_study",
-               "track_parameters": "track_parameters", "viaduct": "viaduct"}
+    """Table and figure of every study in the config (catalogue.STUDIES)."""
     return [path for study in config.get("studies", {}) for path in (
-        f"results/studies/{study}.csv", f"results/figures/{FIGURE_SPECS[rule_of[study]].stem}.png")]
+        f"results/studies/{study}.csv", f"results/figures/{STUDIES[study].stem}.png")]
 
 
 def model_sections(wildcards):
@@ -209,6 +218,12 @@ def simulate_mem_mb(wildcards):
 def case_modal(wildcards):
     """The modal basis a case runs on."""
     return f"results/modal/{CASE_TABLE[wildcards.case]['model']}.npz"
+
+
+def figure_stems(group):
+    """File stems of the figures of ``group`` that the config draws (a rule of FIGURE_RULES,
+    figures.smk), in registry order."""
+    return [f.stem for n, f in FIGURE_SPECS.items() if f.group == group and n in FIGURE_RULES]
 
 
 def figure(name):
@@ -263,7 +278,7 @@ def final_targets():
     """Every file `snakemake` (rule all) builds."""
     return [
         *expand("results/modal/{model}.npz", model=MODELS),
-        *expand("results/tables/modes_{model}.csv", model=["A", "B"]),
+        *expand("results/tables/modes_{model}.csv", model=list(PAPER)),
         "results/tables/table2.csv",
         *[f"results/figures/{stem}.{ext}" for stem in figure_stems("paper") for ext in ("png", "pdf")],
         *expand("results/sim/{case}.npz", case=CASES),
@@ -329,7 +344,7 @@ def paper_value_inputs(wildcards):
     if "speed_sweep" in config.get("studies", {}):
         out |= {"sweep": "results/studies/speed_sweep.csv", "modal": "results/metrics/modal.json"}
     if HAS_IDENTIFIED:
-        out |= {"sim_id": f"results/sim/{identified_case(config['paper']['cases']['A'])}.npz",
+        out |= {"sim_id": f"results/sim/{identified_case(config['paper']['cases'][PAPER.track])}.npz",
                 "modes_a": "results/tables/modes_A.csv"}
     return out
 
@@ -355,10 +370,10 @@ def paper_inputs(with_uq):
             "comparison": rules.compare.output.csv,
             "figures": [f"results/figures/{stem}.png" for stem in figure_stems("paper")],
             "tables": ["results/tables/table1.csv", "results/tables/table2.csv",
-                       *expand("results/tables/modes_{model}.csv", model=["A", "B"])],
+                       *expand("results/tables/modes_{model}.csv", model=list(PAPER))],
             "metrics": [rules.modal_summary.output.json,
                         *(f"results/metrics/{c}.json" for c in config["paper"]["cases"].values())],
-            "sims": [case_sim("A")],
+            "sims": [case_sim(PAPER.track)],
             "local": rules.local_study.output.json,
             "studies": study_targets(),
             "identification": [t for t in identification_targets()
@@ -369,8 +384,8 @@ def paper_inputs(with_uq):
         }
         if "identification" in config:
             out["design"] = "results/identification/design.csv"
-        if "A_cont_100" in CASES:
-            out["rail_ends"] = "results/metrics/A_cont_100.json"
+        if config["paper"].get("rail_ends_case"):
+            out["rail_ends"] = f"results/metrics/{config['paper']['rail_ends_case']}.json"
         return out
 
     return inputs

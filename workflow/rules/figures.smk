@@ -5,7 +5,7 @@
 # rules (studies.smk).
 SPECTRA = {"resolution": config["metrics"]["spectrum_resolution"]}
 LOW, HIGH = config["metrics"]["lowpass"]
-SIMS = {"sim_a": case_sim("A"), "sim_b": case_sim("B")}
+SIMS = {"sim_a": case_sim(PAPER.track), "sim_b": case_sim(PAPER.no_track)}
 LOCAL = {"study_npz": "results/local/study.npz", "study_json": "results/metrics/local_modes.json"}
 LOCAL_SIM = f"results/sim/{config['paper']['local_study_case']}.npz"
 REPORTED = "paper/reported.yaml"
@@ -14,7 +14,7 @@ FORCE_SPECTRA = {"cutoffs": [LOW, HIGH], "band": config["metrics"]["force_bands"
 
 def identified_sims():
     return {f"sim_{m.lower()}": f"results/sim/{identified_case(config['paper']['cases'][m])}.npz"
-            for m in ("A", "B")}
+            for m in PAPER}
 
 
 FIGURE_RULES = {  # name -> (inputs, params)
@@ -23,7 +23,7 @@ FIGURE_RULES = {  # name -> (inputs, params)
               {"f_max": config["modal"]["fig06_f_max"],
                "wavelengths": config["modal"]["fig13_wavelengths"]}),
     "fig07": (SIMS, {}),
-    "fig08": ({"sim_a": case_sim("A")}, {}),
+    "fig08": ({"sim_a": case_sim(PAPER.track)}, {}),
     "fig09": (SIMS, {"cutoff": LOW, "log_spectrum": False, **SPECTRA}),
     "fig10": (SIMS, {"cutoff": HIGH, "log_spectrum": True, **SPECTRA}),
     "fig11": (SIMS, {}),
@@ -34,8 +34,11 @@ FIGURE_RULES = {  # name -> (inputs, params)
     "fig15": (LOCAL | {"sim_a": LOCAL_SIM}, {}),
     "fig16": ({"sims": single_mode_sims(), "study_json": LOCAL["study_json"]},
               {"cutoff": HIGH, **SPECTRA, "labels": list(config["paper"]["single_mode_cases"])}),
-    "fig11_rail_ends": ({"sim_a": case_sim("A"), "sim_b": "results/sim/A_cont_100.npz"}, {}),
 }
+if config["paper"].get("rail_ends_case"):
+    FIGURE_RULES["fig11_rail_ends"] = (
+        {"sim_a": case_sim(PAPER.track), "sim_b": f"results/sim/{config['paper']['rail_ends_case']}.npz"},
+        {})
 if HAS_IDENTIFIED:
     FIGURE_RULES |= {
         "fig10_identified": (identified_sims(), {"cutoff": HIGH, "log_spectrum": True, **SPECTRA}),

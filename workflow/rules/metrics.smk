@@ -58,9 +58,13 @@ rule local_study:
 
 
 # The same study on the identified set's model-A run.
+LOCAL_ID_MODEL = (CASE_TABLE[identified_case(config["paper"]["local_study_case"])]["model"]
+                  if HAS_IDENTIFIED else "")
+
+
 rule local_study_identified:
     input:
-        modal="results/modal/A_id.npz",
+        modal=f"results/modal/{LOCAL_ID_MODEL}.npz",
         sim=lambda w: f"results/sim/{identified_case(config['paper']['local_study_case'])}.npz",
         code=code("local_study"),
     output:
@@ -69,8 +73,8 @@ rule local_study_identified:
         manifest=manifest("local_study_identified"),
     params:
         **job_params("local_study_identified", wavelengths=config["paper"]["local_wavelengths"],
-                     damping=lambda w: variant_sections(config, VARIANTS, "A_id")["bridge"][
-                         "damping"], metrics=config["metrics"]),
+                     damping=lambda w: variant_sections(config, VARIANTS, LOCAL_ID_MODEL)[
+                         "bridge"]["damping"], metrics=config["metrics"]),
     log:
         "results/logs/local_study_identified.log",
     conda:

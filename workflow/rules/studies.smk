@@ -1,81 +1,42 @@
-# Extended studies: each is one entry of config["studies"] and one rule here.
+# Extended studies: one rule per entry of maglev_bridge.catalogue.STUDIES, named after it; each
+# writes results/studies/<study>.csv (pipeline.studies.study_stage, by the study's kind) and
+# draws its figure (report.registry). A study absent from config["studies"] runs no case.
 
 
-# Speed sweep of models A and B: responses and DAF against speed, resonance speeds marked.
-rule speed_sweep:
-    input:
-        metrics=expand("results/metrics/{case}.json", case=study_cases("speed_sweep")),
-        modal=rules.modal_summary.output.json,
-        style=STYLE,
-        code=figure_code("speed_sweep", "studies"),
-    output:
-        csv="results/studies/speed_sweep.csv",
-        **figure("speed_sweep"),
-    params:
-        **job_params("speed_sweep", models=study_models("speed_sweep"), track=config["track"],
-                     train=config["train"]),
-    log:
-        "results/logs/studies/speed_sweep.log",
-    conda:
-        ENV
-    script:
-        "../scripts/studies.py"
+def study_rule(study):
+    """(inputs, params) of a study's rule, by its kind (catalogue.KINDS)."""
+    kind = STUDIES[study].kind
+    if kind == "track_parameters":  # one basis per variant: the local band comes from it
+        return ({"modal": [f"results/modal/{r['variant']}.npz" for r in TRACK_ROWS],
+                 "metrics": [f"results/metrics/{r['case']}.json" for r in TRACK_ROWS]},
+                {"variants": TRACK_ROWS})
+    inputs = {"metrics": expand("results/metrics/{case}.json", case=study_cases(study))}
+    if kind == "irregularity":
+        return inputs, {}
+    params = {"models": study_models(study), "train": config["train"]}
+    if kind == "speed_sweep":  # resonance speeds from the paper's modes (eq. 10)
+        return inputs | {"modal": rules.modal_summary.output.json}, params | {"track": config["track"]}
+    return inputs, params
 
 
-# Random guideway irregularity (FRA PSD): smooth against several seeds, models A and B.
-rule irregularity_study:
-    input:
-        metrics=expand("results/metrics/{case}.json", case=study_cases("irregularity")),
-        style=STYLE,
-        code=figure_code("irregularity_study", "studies"),
-    output:
-        csv="results/studies/irregularity.csv",
-        **figure("irregularity_study"),
-    params:
-        **job_params("irregularity_study"),
-    log:
-        "results/logs/studies/irregularity.log",
-    conda:
-        ENV
-    script:
-        "../scripts/studies.py"
+for _study, _spec in STUDIES.items():
+    _inputs, _params = study_rule(_study)
 
-
-# Fastener stiffness and rail-bed spacing around the default: a design chart.
-rule track_parameters:
-    input:
-        modal=[f"results/modal/{r['variant']}.npz" for r in TRACK_ROWS],
-        metrics=[f"results/metrics/{r['case']}.json" for r in TRACK_ROWS],
-        style=STYLE,
-        code=figure_code("track_parameters", "studies"),
-    output:
-        csv="results/studies/track_parameters.csv",
-        **figure("track_parameters"),
-    params:
-        **job_params("track_parameters", variants=TRACK_ROWS),
-    log:
-        "results/logs/studies/track_parameters.log",
-    conda:
-        ENV
-    script:
-        "../scripts/studies.py"
-
-
-# Structures against speed: the 3 x 25 m viaduct (F-rail continuous over the joints) against
-# single spans of the same girder, all single track.
-rule viaduct:
-    input:
-        metrics=expand("results/metrics/{case}.json", case=study_cases("viaduct")),
-        style=STYLE,
-        code=figure_code("viaduct", "studies"),
-    output:
-        csv="results/studies/viaduct.csv",
-        **figure("viaduct"),
-    params:
-        **job_params("viaduct", models=study_models("viaduct"), train=config["train"]),
-    log:
-        "results/logs/studies/viaduct.log",
-    conda:
-        ENV
-    script:
-        "../scripts/studies.py"
+    rule:
+        name:
+            _spec.rule
+        input:
+            **_inputs,
+            style=STYLE,
+            code=figure_code(_spec.rule, "studies"),
+        output:
+            csv=f"results/studies/{_study}.csv",
+            **figure(_spec.rule),
+        params:
+            **job_params(_spec.rule, **_params),
+        log:
+            f"results/logs/studies/{_study}.log",
+        conda:
+            ENV
+        script:
+            "../scripts/studies.py"

@@ -6,6 +6,41 @@ required: [structures, models, bridge, track, modal, train, electromagnet, contr
 
 $defs:
   pos: {type: number, exclusiveMinimum: 0}
+  study_sweep:
+    type: object
+    additionalProperties: false
+    required: [models, speeds_kmh]
+    properties:
+      models: {type: array, items: {type: string}, minItems: 1, description: "entries of models"}
+      speeds_kmh:
+        oneOf:
+          - {type: array, items: {type: number, minimum: 1, maximum: 600}, minItems: 1}
+          - type: object
+            additionalProperties: false
+            required: [start, stop, step]
+            properties:
+              start: {type: number, minimum: 1, maximum: 600}
+              stop: {type: number, minimum: 1, maximum: 600}
+              step: {type: number, exclusiveMinimum: 0, maximum: 600}
+        description: "speeds [km/h]: a list or {start, stop, step}"
+  study_speed_sweep: {$ref: "#/$defs/study_sweep"}
+  study_irregularity:
+    type: object
+    additionalProperties: false
+    required: [models, speed_kmh, seeds]
+    properties:
+      models: {type: array, items: {type: string}, minItems: 1, description: "entries of models"}
+      speed_kmh: {type: number, minimum: 1, maximum: 600, description: "speed [km/h]"}
+      seeds: {type: array, items: {type: integer, minimum: 0}, minItems: 1, description: "profile seeds [-]"}
+  study_track_parameters:
+    type: object
+    additionalProperties: false
+    required: [model, speed_kmh, k_support, support_spacing]
+    properties:
+      model: {type: string, description: "a model with the F-rail (an entry of models)"}
+      speed_kmh: {type: number, minimum: 1, maximum: 600, description: "speed [km/h]"}
+      k_support: {type: array, items: {type: number, minimum: 1.0e+5, maximum: 1.0e+10}, minItems: 1, description: "fastener stiffnesses [N/m]"}
+      support_spacing: {type: array, items: {type: number, minimum: 0.2, maximum: 5}, minItems: 1, description: "rail-bed spacings [m]"}
 
 properties:
   structures:
@@ -243,6 +278,7 @@ properties:
         properties: {A: {type: string}, B: {type: string}}
         description: "the cases shown as model A and model B"
       local_study_case: {type: string, description: "the model-A case of Figs. 14-15"}
+      rail_ends_case: {type: string, description: "model A with a continuous F-rail, against free rail ends (Fig. 11 for both; optional)"}
       local_wavelengths: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "local-mode wavelengths of Figs. 14-16 [m]"}
       fig14_wavelengths: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "local-mode wavelengths drawn in Fig. 14 [m], a subset of local_wavelengths"}
       single_mode_cases: {type: object, additionalProperties: {type: string}, description: "wavelength -> case keeping that local mode only (Fig. 16)"}
@@ -321,46 +357,5 @@ properties:
   studies:
     type: object
     additionalProperties: false
-    properties:
-      speed_sweep:
-        type: object
-        additionalProperties: false
-        required: [models, speeds_kmh]
-        properties:
-          models: {type: array, items: {type: string}, minItems: 1, description: "entries of models"}
-          speeds_kmh:
-            oneOf:
-              - {type: array, items: {type: number, minimum: 1, maximum: 600}, minItems: 1}
-              - type: object
-                additionalProperties: false
-                required: [start, stop, step]
-                properties:
-                  start: {type: number, minimum: 1, maximum: 600}
-                  stop: {type: number, minimum: 1, maximum: 600}
-                  step: {type: number, exclusiveMinimum: 0, maximum: 600}
-            description: "speeds [km/h]: a list or {start, stop, step}"
-      irregularity:
-        type: object
-        additionalProperties: false
-        required: [models, speed_kmh, seeds]
-        properties:
-          models: {type: array, items: {type: string}, minItems: 1, description: "entries of models"}
-          speed_kmh: {type: number, minimum: 1, maximum: 600, description: "speed [km/h]"}
-          seeds: {type: array, items: {type: integer, minimum: 0}, minItems: 1, description: "profile seeds [-]"}
-      viaduct:
-        type: object
-        additionalProperties: false
-        required: [models, speeds_kmh]
-        description: "structures against speed: one run per model and speed"
-        properties:
-          models: {type: array, items: {type: string}, minItems: 1, description: "entries of models"}
-          speeds_kmh: {$ref: "#/properties/studies/properties/speed_sweep/properties/speeds_kmh"}
-      track_parameters:
-        type: object
-        additionalProperties: false
-        required: [model, speed_kmh, k_support, support_spacing]
-        properties:
-          model: {type: string, description: "a model with the F-rail (an entry of models)"}
-          speed_kmh: {type: number, minimum: 1, maximum: 600, description: "speed [km/h]"}
-          k_support: {type: array, items: {type: number, minimum: 1.0e+5, maximum: 1.0e+10}, minItems: 1, description: "fastener stiffnesses [N/m]"}
-          support_spacing: {type: array, items: {type: number, minimum: 0.2, maximum: 5}, minItems: 1, description: "rail-bed spacings [m]"}
+    description: "each an entry of maglev_bridge.catalogue.STUDIES, checked against the section of its kind ($defs study_<kind>)"
+    properties: {}  # filled from the catalogue when the schema is loaded (pipeline.config)

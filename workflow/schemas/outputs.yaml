@@ -2,24 +2,27 @@
 # unit (SI unless the name says otherwise: *_hz, *_kmh, *_m). Rule `outputs` writes
 # results/README.md from this file; tests/workflow/test_outputs.py fails when a result file holds
 # a key or column that is not listed here. Metric names are built as
-# <line>_<what>: line = bridge (mid-span of the loaded girder) or rail (mid-span F-rail, model A);
+# <line>_<what>: line = bridge (the loaded girder at the structure's output point: mid-span of
+# the paper's bridge) or rail (the F-rail above it, models with the F-rail);
 # the bands are those of config metrics.acc_bands / force_bands.
 
 quantities:
   # identity of a run
   case: [-, "case name (<model>_<speed_kmh>[_<variant>])"]
-  model: [-, "model variant (A, B or a study/identified variant)"]
+  model: [-, "model (an entry of config models) or a study/identified variant"]
   speed: [m/s, "train speed"]
   speed_kmh: [km/h, "train speed"]
   dt: [s, "time step of the stored history"]
   seed: [-, "random-profile seed (empty: smooth guideway)"]
   variant: [-, "model variant of a track-parameter row"]
+  n_spans: [-, "girders in sequence of the model's structure"]
+  span_m: [m, "length of the structure's first girder"]
   # deflections (downward positive, maxima over the passage)
   bridge_defl_max: [m, "max mid-span bridge deflection"]
   rail_defl_max: [m, "max mid-span F-rail deflection (model A)"]
   rail_local_defl_max: [m, "max F-rail minus bridge deflection at mid-span (model A)"]
   rail_local_share: [-, "rail_local_defl_max / rail_defl_max"]
-  static_defl: [m, "static mid-span deflection under the uniform train load (FE)"]
+  static_defl: [m, "static deflection at the output point under the uniform train load (FE)"]
   daf: [-, "dynamic amplification: bridge_defl_max / static_defl"]
   # accelerations after the zero-phase 4th-order Butterworth low-pass of config metrics.lowpass
   bridge_acc20_max: [m/s^2, "max absolute bridge acceleration after the 20 Hz low-pass"]
@@ -175,6 +178,9 @@ files:
   results/studies/track_parameters.csv: [variant, k_support, support_spacing, case, local_min_hz,
     local_median_hz, n_local_below_100, rail_local_share, rail_local_defl_max, bridge_acc80_max,
     bridge_acc_local_amp, rail_acc80_max, force_local_amp]
+  results/studies/viaduct.csv: [case, model, speed_kmh, n_spans, span_m, bridge_defl_max,
+    static_defl, daf, bridge_acc20_max, bridge_acc80_max, rail_acc20_max, rail_acc80_max,
+    rail_local_defl_max, force_std, gap_std, force_local_amp, bridge_acc_local_amp]
   results/studies/convergence.csv: [set, model, dt, f_max, n_modes, bridge_acc80_max,
     rail_acc80_max, bridge_defl_max]
   results/paper/comparison.csv: [id, quantity, where, unit, paper, reproduced, rel_error, tolerance,

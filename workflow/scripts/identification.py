@@ -2,11 +2,12 @@
 
 from pathlib import Path
 
+from maglev_bridge.catalogue import PAPER
 from maglev_bridge.pipeline import identification as stage
 from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
-bases = {"A": sm.input.a, "B": sm.input.b}
+bases = dict(zip(PAPER, (sm.input.a, sm.input.b), strict=True))
 with job(sm):
     if sm.rule == "identify":
         out = Path(sm.output.identified).parent

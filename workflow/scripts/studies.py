@@ -1,43 +1,15 @@
-"""Snakemake adapter of the study rules: the table, then its figure (``report.registry``)."""
+"""Snakemake adapter of the study rules: the table of the study's kind, then its figure."""
 
-from maglev_bridge.pipeline import studies as stages
+from maglev_bridge.catalogue import study_of_rule
 from maglev_bridge.pipeline.figures import figure_stage
-from maglev_bridge.pipeline.provenance import job
+from maglev_bridge.pipeline.provenance import declared_params, job
+from maglev_bridge.pipeline.studies import study_stage
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
-
-
-def speed_sweep() -> dict:
-    p = sm.params
-    info = stages.speed_sweep_stage(
-        sm.input.metrics, sm.input.modal, p.models, p.track, p.train, sm.output.csv
-    )
-    return {"marks": info["resonance"]}
-
-
-def viaduct() -> dict:
-    stages.structures_stage(sm.input.metrics, sm.params.models, sm.params.train, sm.output.csv)
-    return {}
-
-
-def irregularity_study() -> dict:
-    stages.irregularity_stage(sm.input.metrics, sm.output.csv)
-    return {}
-
-
-def track_parameters() -> dict:
-    stages.track_parameter_stage(
-        sm.params.variants, sm.input.modal, sm.input.metrics, sm.output.csv
-    )
-    return {}
-
-
-TABLES = {f.__name__: f for f in (speed_sweep, irregularity_study, track_parameters, viaduct)}
-
 with job(sm):
-    if sm.rule not in TABLES:
-        raise ValueError(f"rule {sm.rule!r} is not a study of this adapter (known: {list(TABLES)})")
-    params = TABLES[sm.rule]()
+    _, study = study_of_rule(sm.rule)
+    inputs = {k: getattr(sm.input, k) for k in ("metrics", "modal") if k in sm.input.keys()}
+    params = study_stage(study.kind, inputs, declared_params(sm), sm.output.csv)
     figure_stage(
         sm.rule, {"csv": sm.output.csv}, params, sm.input.style, [sm.output.png, sm.output.pdf]
     )

@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+from maglev_bridge.catalogue import PAPER
 from maglev_bridge.pipeline import uq as stage
 from maglev_bridge.pipeline.provenance import job
 
@@ -11,5 +12,5 @@ with job(sm):
         out = Path(sm.output.samples).parent
         stage.uq_collect_stage(sm.params.config, sm.input.reported, sm.input.batches, out)
     else:
-        bases = {"A": sm.input.a, "B": sm.input.b}
+        bases = dict(zip(PAPER, (sm.input.a, sm.input.b), strict=True))
         stage.uq_batch_stage(sm.params.config, bases, int(sm.wildcards.batch), sm.output.csv)

@@ -15,6 +15,10 @@ from typing import Any
 
 import numpy as np
 
+from ..catalogue import PAPER
+
+TRACK, NO_TRACK = PAPER  # the paper's models A (with the F-rail) and B (without)
+
 Results = dict[str, Any]  # modal, A, B, local, L7.2, L6.0, L4.2 (see pipeline.compare)
 UNIT_SCALE = {"mm": 1e3, "%": 100.0, "Hz": 1.0, "m/s^2": 1.0, None: 1.0}
 
@@ -98,58 +102,59 @@ MEASURES: dict[str, Callable[[Results], Measured]] = {
     "local_4p2": lambda r: _local(r, "4.2"),
     "elements_A": lambda r: Measured(r["modal"]["elements_A"], str(r["modal"]["elements_A"])),
     "elements_B": lambda r: Measured(r["modal"]["elements_B"], str(r["modal"]["elements_B"])),
-    "bridge_defl_A": lambda r: _num(r["A"]["bridge_defl_max"], "mm"),
-    "bridge_defl_B": lambda r: _num(r["B"]["bridge_defl_max"], "mm"),
-    "rail_defl_A": lambda r: _num(r["A"]["rail_defl_max"], "mm"),
-    "rail_local_defl_A": lambda r: _num(r["A"]["rail_local_defl_max"], "mm"),
-    "rail_local_share": lambda r: _num(r["A"]["rail_local_share"], "%"),
+    "bridge_defl_A": lambda r: _num(r[TRACK]["bridge_defl_max"], "mm"),
+    "bridge_defl_B": lambda r: _num(r[NO_TRACK]["bridge_defl_max"], "mm"),
+    "rail_defl_A": lambda r: _num(r[TRACK]["rail_defl_max"], "mm"),
+    "rail_local_defl_A": lambda r: _num(r[TRACK]["rail_local_defl_max"], "mm"),
+    "rail_local_share": lambda r: _num(r[TRACK]["rail_local_share"], "%"),
     "rail_gt_bridge": lambda r: _rel(
-        r["A"]["rail_defl_max"] > r["A"]["bridge_defl_max"],
-        f"{1e3 * r['A']['rail_defl_max']:.3f} > {1e3 * r['A']['bridge_defl_max']:.3f} mm",
+        r[TRACK]["rail_defl_max"] > r[TRACK]["bridge_defl_max"],
+        f"{1e3 * r[TRACK]['rail_defl_max']:.3f} > {1e3 * r[TRACK]['bridge_defl_max']:.3f} mm",
     ),
-    "bridge_acc20_A": lambda r: _num(r["A"]["bridge_acc20_max"]),
-    "bridge_acc20_B": lambda r: _num(r["B"]["bridge_acc20_max"]),
-    "rail_acc20_A": lambda r: _num(r["A"]["rail_acc20_max"]),
-    "bridge_acc80_A": lambda r: _num(r["A"]["bridge_acc80_max"]),
-    "bridge_acc80_B": lambda r: _num(r["B"]["bridge_acc80_max"]),
-    "rail_acc80_A": lambda r: _num(r["A"]["rail_acc80_max"]),
+    "bridge_acc20_A": lambda r: _num(r[TRACK]["bridge_acc20_max"]),
+    "bridge_acc20_B": lambda r: _num(r[NO_TRACK]["bridge_acc20_max"]),
+    "rail_acc20_A": lambda r: _num(r[TRACK]["rail_acc20_max"]),
+    "bridge_acc80_A": lambda r: _num(r[TRACK]["bridge_acc80_max"]),
+    "bridge_acc80_B": lambda r: _num(r[NO_TRACK]["bridge_acc80_max"]),
+    "rail_acc80_A": lambda r: _num(r[TRACK]["rail_acc80_max"]),
     "acc_orders": lambda r: _rel(
-        r["A"]["bridge_acc20_max"] > r["B"]["bridge_acc20_max"]
-        and r["A"]["bridge_acc80_max"] > r["B"]["bridge_acc80_max"]
-        and r["A"]["rail_acc20_max"] > r["A"]["bridge_acc20_max"]
-        and r["A"]["rail_acc80_max"] > r["A"]["bridge_acc80_max"],
+        r[TRACK]["bridge_acc20_max"] > r[NO_TRACK]["bridge_acc20_max"]
+        and r[TRACK]["bridge_acc80_max"] > r[NO_TRACK]["bridge_acc80_max"]
+        and r[TRACK]["rail_acc20_max"] > r[TRACK]["bridge_acc20_max"]
+        and r[TRACK]["rail_acc80_max"] > r[TRACK]["bridge_acc80_max"],
         "20 Hz: bridge A {:.3f} / B {:.3f}, rail {:.3f}; 80 Hz: A {:.3f} / B {:.3f}, "
         "rail {:.3f} m/s^2".format(
             *(
                 r[m][k]
                 for m, k in (
-                    ("A", "bridge_acc20_max"),
-                    ("B", "bridge_acc20_max"),
-                    ("A", "rail_acc20_max"),
-                    ("A", "bridge_acc80_max"),
-                    ("B", "bridge_acc80_max"),
-                    ("A", "rail_acc80_max"),
+                    (TRACK, "bridge_acc20_max"),
+                    (NO_TRACK, "bridge_acc20_max"),
+                    (TRACK, "rail_acc20_max"),
+                    (TRACK, "bridge_acc80_max"),
+                    (NO_TRACK, "bridge_acc80_max"),
+                    (TRACK, "rail_acc80_max"),
                 )
             )
         ),
     ),
     "bridge_acc_peak_7hz": lambda r: Measured(
-        r["A"]["bridge_acc_fundamental_freq"],
-        f"A {r['A']['bridge_acc_fundamental_freq']:.2f} Hz, B "
-        f"{r['B']['bridge_acc_fundamental_freq']:.2f} Hz; A/B amplitude "
-        f"{r['A']['bridge_acc_fundamental_amp'] / r['B']['bridge_acc_fundamental_amp']:.2f}",
+        r[TRACK]["bridge_acc_fundamental_freq"],
+        f"A {r[TRACK]['bridge_acc_fundamental_freq']:.2f} Hz, B "
+        f"{r[NO_TRACK]['bridge_acc_fundamental_freq']:.2f} Hz; A/B amplitude "
+        f"{r[TRACK]['bridge_acc_fundamental_amp'] / r[NO_TRACK]['bridge_acc_fundamental_amp']:.2f}",
     ),
-    "bridge_acc_55_75_A": lambda r: _present(r, "A", "B", "bridge_acc"),
+    "bridge_acc_55_75_A": lambda r: _present(r, TRACK, NO_TRACK, "bridge_acc"),
     "force_peak_1p7": lambda r: Measured(
-        r["A"]["force_low_freq"],
-        f"A {r['A']['force_low_freq']:.2f} Hz, B {r['B']['force_low_freq']:.2f} Hz; A/B "
-        f"amplitude {r['A']['force_low_amp'] / r['B']['force_low_amp']:.2f}",
+        r[TRACK]["force_low_freq"],
+        f"A {r[TRACK]['force_low_freq']:.2f} Hz, B {r[NO_TRACK]['force_low_freq']:.2f} Hz; A/B "
+        f"amplitude {r[TRACK]['force_low_amp'] / r[NO_TRACK]['force_low_amp']:.2f}",
     ),
-    "force_55_75_A": lambda r: _present(r, "A", "B", "force"),
+    "force_55_75_A": lambda r: _present(r, TRACK, NO_TRACK, "force"),
     "fluct_A_gt_B": lambda r: _rel(
-        r["A"]["force_std"] > r["B"]["force_std"] and r["A"]["gap_std"] > r["B"]["gap_std"],
-        f"std force {r['A']['force_std']:.1f} / {r['B']['force_std']:.1f} N, gap "
-        f"{1e6 * r['A']['gap_std']:.1f} / {1e6 * r['B']['gap_std']:.1f} um (A / B)",
+        r[TRACK]["force_std"] > r[NO_TRACK]["force_std"]
+        and r[TRACK]["gap_std"] > r[NO_TRACK]["gap_std"],
+        f"std force {r[TRACK]['force_std']:.1f} / {r[NO_TRACK]['force_std']:.1f} N, gap "
+        f"{1e6 * r[TRACK]['gap_std']:.1f} / {1e6 * r[NO_TRACK]['gap_std']:.1f} um (A / B)",
     ),
     "rail_acc_peak_7p2": lambda r: _num(r["local"]["wavelengths"]["7.2"]["rail_acc_peak_freq"]),
     "rail_acc_peak_4p2": lambda r: _num(r["local"]["wavelengths"]["4.2"]["rail_acc_peak_freq"]),
@@ -162,12 +167,12 @@ MEASURES: dict[str, Callable[[Results], Measured]] = {
 # Rows whose value is a pair of models: both must satisfy the tolerance.
 SECOND_MODEL = {
     "bridge_acc_peak_7hz": lambda r: (
-        r["B"]["bridge_acc_fundamental_freq"],
-        r["A"]["bridge_acc_fundamental_amp"] > r["B"]["bridge_acc_fundamental_amp"],
+        r[NO_TRACK]["bridge_acc_fundamental_freq"],
+        r[TRACK]["bridge_acc_fundamental_amp"] > r[NO_TRACK]["bridge_acc_fundamental_amp"],
     ),
     "force_peak_1p7": lambda r: (
-        r["B"]["force_low_freq"],
-        r["A"]["force_low_amp"] > r["B"]["force_low_amp"],
+        r[NO_TRACK]["force_low_freq"],
+        r[TRACK]["force_low_amp"] > r[NO_TRACK]["force_low_amp"],
     ),
 }
 

@@ -21,6 +21,7 @@ import numpy as np
 from scipy.optimize import minimize
 from scipy.stats import qmc
 
+from ..catalogue import PAPER
 from . import compare
 
 log = logging.getLogger("maglev_bridge")
@@ -100,7 +101,7 @@ def design(spec: list[Unknown], per_choice: int, seed: int) -> list[dict[str, An
     ]
 
 
-PAPER_MODELS = ("A", "B")
+PAPER_MODELS = tuple(PAPER)  # the paper's two runs: models A and B
 
 
 def evaluate(

@@ -6,6 +6,7 @@ from typing import Any
 
 import numpy as np
 
+from ..catalogue import PAPER
 from ..structure.classify import select_by_wavelength
 
 
@@ -15,7 +16,7 @@ def table2_rows(
     """Table 2 rebuilt: three lowest overall modes of A and B, then the local modes of A
     nearest to ``wavelengths`` (ascending frequency)."""
     rows = []
-    for model, basis in (("A", basis_a), ("B", basis_b)):
+    for model, basis in zip(PAPER, (basis_a, basis_b), strict=True):
         for m in np.flatnonzero(basis["kind"] == "global")[:3]:
             rows.append(
                 {
@@ -30,7 +31,7 @@ def table2_rows(
     for m in sorted(select_by_wavelength(basis_a, wavelengths)):
         rows.append(
             {
-                "model": "A",
+                "model": PAPER.track,
                 "mode_type": "local F-rail",
                 "mode": int(m) + 1,
                 "description": str(basis_a["description"][m]),
@@ -55,8 +56,8 @@ def summary(
     return {
         "f1_A": float(basis_a["freq"][0]),
         "f1_B": float(basis_b["freq"][0]),
-        "elements_A": counts["A"],
-        "elements_B": counts["B"],
+        "elements_A": counts[PAPER.track],
+        "elements_B": counts[PAPER.no_track],
         "first_local": float(f_local.min()),
         "local_band": [float(f_local.min()), float(f_local.max())],
         "n_local_below": int(len(f_local)),

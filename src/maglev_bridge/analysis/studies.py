@@ -56,6 +56,8 @@ def structure_ratios(
     """Per speed and metric of ``tolerances``: the value of model ``other`` over that of model
     ``reference`` in a study table (one row per model and speed), and whether the change
     exceeds the relative tolerance the paper's row of that metric is held to."""
+    import pandas as pd
+
     a = table[table["model"] == other].set_index("speed_kmh")
     b = table[table["model"] == reference].set_index("speed_kmh")
     speeds = a.index.intersection(b.index)

@@ -11,6 +11,7 @@ import time
 from functools import partial
 from pathlib import Path
 
+from ..catalogue import PAPER
 from ..interaction.runner import run_case, run_sections
 from ..structure.bridge import model_basis
 from . import config as cfg
@@ -36,7 +37,7 @@ def main(argv: list[str] | None = None) -> None:
     c = cfg.load(args.config)
     sections = run_sections(c)
     print(f"{'stage':<22}{'best [s]':>10}{'steps/s':>12}")
-    for model in ("A", "B"):
+    for model in PAPER:
         modal = c["modal"]
         seconds, basis = best_of(
             args.repeat, partial(model_basis, c, model, modal["f_max"], modal["local_energy_share"])

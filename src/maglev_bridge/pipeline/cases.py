@@ -22,6 +22,8 @@ from __future__ import annotations
 import copy
 from typing import Any
 
+from ..catalogue import STUDIES
+
 
 def merge(base: dict[str, Any], override: dict[str, Any]) -> dict[str, Any]:
     """Deep merge: ``override`` wins, nested dicts merge."""
@@ -58,41 +60,59 @@ def _name(x: float) -> str:
     return f"{x:g}"
 
 
+def _sweep(config: dict[str, Any], s: dict[str, Any]) -> tuple[dict, dict]:
+    """Models x speeds: cases ``{model}_{speed_kmh}``."""
+    cases = {}
+    for model in s["models"]:
+        for v in speeds(s["speeds_kmh"]):
+            cases[f"{model}_{_name(v)}"] = {"model": model, "speed_kmh": v}
+    return {}, cases
+
+
+def _irregularity(config: dict[str, Any], s: dict[str, Any]) -> tuple[dict, dict]:
+    """Each model smooth and on every seed's random profile: ``{model}_{speed_kmh}[_r{seed}]``."""
+    cases = {}
+    for model in s["models"]:
+        v = float(s["speed_kmh"])
+        cases[f"{model}_{_name(v)}"] = {"model": model, "speed_kmh": v}
+        for seed in s["seeds"]:
+            cases[f"{model}_{_name(v)}_r{seed}"] = {
+                "model": model,
+                "speed_kmh": v,
+                "irregularity_seed": int(seed),
+            }
+    return {}, cases
+
+
+def _track_parameters(config: dict[str, Any], s: dict[str, Any]) -> tuple[dict, dict]:
+    """Variants of fastener stiffness and bed spacing, each at the study's speed."""
+    own = track_parameter_variants(config, s)
+    v = float(s["speed_kmh"])
+    return own, {f"{name}_{_name(v)}": {"model": name, "speed_kmh": v} for name in own}
+
+
+EXPANSIONS = {  # study kind (catalogue.KINDS) -> (variants, cases) of its config entry
+    "speed_sweep": _sweep,
+    "sweep": _sweep,
+    "irregularity": _irregularity,
+    "track_parameters": _track_parameters,
+}
+
+
 def expand(config: dict[str, Any]) -> tuple[dict[str, dict], dict[str, dict]]:
     """(variants, cases): variants map name -> {base, bridge, track} overrides; cases map name ->
-    case entry (model = a variant name)."""
+    case entry (model = a variant name). Each study of ``config["studies"]`` expands by its
+    kind in ``catalogue.STUDIES``; an unknown study is refused, naming it."""
     variants: dict[str, dict] = {m: {"base": m} for m in config["models"]}
     variants |= copy.deepcopy(config.get("variants", {}))  # user-defined model variants
     cases: dict[str, dict] = {}
-    studies = config.get("studies", {})
-    for sweep in ("speed_sweep", "viaduct"):  # models x speeds
-        if sweep in studies:
-            s = studies[sweep]
-            for model in s["models"]:
-                for v in speeds(s["speeds_kmh"]):
-                    cases[f"{model}_{_name(v)}"] = {"model": model, "speed_kmh": v}
-    if "irregularity" in studies:
-        s = studies["irregularity"]
-        for model in s["models"]:
-            cases[f"{model}_{_name(s['speed_kmh'])}"] = {
-                "model": model,
-                "speed_kmh": float(s["speed_kmh"]),
-            }
-            for seed in s["seeds"]:
-                cases[f"{model}_{_name(s['speed_kmh'])}_r{seed}"] = {
-                    "model": model,
-                    "speed_kmh": float(s["speed_kmh"]),
-                    "irregularity_seed": int(seed),
-                }
-    if "track_parameters" in studies:
-        s = studies["track_parameters"]
-        own = track_parameter_variants(config)
-        for name, spec in own.items():
-            variants.setdefault(name, spec)
-            cases[f"{name}_{_name(s['speed_kmh'])}"] = {
-                "model": name,
-                "speed_kmh": float(s["speed_kmh"]),
-            }
+    for name, spec in config.get("studies", {}).items():
+        if name not in STUDIES:
+            raise ValueError(f"config key 'studies.{name}': not a study (known: {list(STUDIES)})")
+        own_variants, own_cases = EXPANSIONS[STUDIES[name].kind](config, spec)
+        for key, value in own_variants.items():
+            variants.setdefault(key, value)
+        cases |= own_cases
     cases |= config.get("cases", {})
     if config.get("identification", {}).get("identified"):
         ident_variants, ident_cases = identified_cases(config, cases)
@@ -188,10 +208,10 @@ def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict)
     return sections
 
 
-def track_parameter_variants(config: dict[str, Any]) -> dict[str, dict]:
+def track_parameter_variants(config: dict[str, Any], s: dict[str, Any]) -> dict[str, dict]:
     """The variants of the track-parameter study only (the base model for the default values,
     ``{model}_k{MN/m}`` and ``{model}_s{m}`` for the others), in the study's order."""
-    s, track = config["studies"]["track_parameters"], config["track"]
+    track = config["track"]
     base = s["model"]
     out: dict[str, dict] = {}
     for k in s["k_support"]:
@@ -211,7 +231,7 @@ def track_parameter_rows(config: dict[str, Any], variants: dict[str, dict]) -> l
     """(variant, k_support, support_spacing, case) of the track-parameter study."""
     s = config["studies"]["track_parameters"]
     rows = []
-    for name in track_parameter_variants(config):
+    for name in track_parameter_variants(config, s):
         v = variants[name]
         track = merge(config["track"], v.get("track", {}))
         rows.append(

@@ -14,6 +14,8 @@ from typing import Any
 import jsonschema
 import yaml
 
+from ..catalogue import STUDIES
+
 SCHEMA = Path(__file__).resolve().parents[3] / "workflow" / "schemas" / "config.schema.yaml"
 
 
@@ -49,10 +51,21 @@ def _message(error: jsonschema.ValidationError, prefix: tuple[str, ...] = ()) ->
     return f"config key '{key}': {error.message}{_range(error.schema)}{hint}"
 
 
+def load_schema(schema_path: Path | str = SCHEMA) -> dict[str, Any]:
+    """The config schema, its ``studies`` sections from ``catalogue.STUDIES`` (each study's
+    entry is checked against the section of its kind, ``$defs.study_<kind>``)."""
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    schema = yaml.load(Path(schema_path).read_text(), loader)
+    studies = schema["properties"]["studies"]
+    studies["properties"] = {
+        name: {"$ref": f"#/$defs/study_{s.kind}"} for name, s in STUDIES.items()
+    }
+    return schema
+
+
 @functools.lru_cache(maxsize=4)
 def _validator(schema_path: str) -> jsonschema.Draft202012Validator:
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    return jsonschema.Draft202012Validator(yaml.load(Path(schema_path).read_text(), loader))
+    return jsonschema.Draft202012Validator(load_schema(schema_path))
 
 
 def _errors(config: dict[str, Any], schema_path: Path | str) -> list[jsonschema.ValidationError]:
@@ -159,6 +172,7 @@ def _references(
     paper = config.get("paper", {})
     used = {f"paper.cases.{k}": v for k, v in paper.get("cases", {}).items()}
     used["paper.local_study_case"] = paper.get("local_study_case")
+    used["paper.rail_ends_case"] = paper.get("rail_ends_case")
     used |= {
         f"paper.single_mode_cases.{k}": v for k, v in paper.get("single_mode_cases", {}).items()
     }

@@ -3,14 +3,13 @@ figures). Metadata travels inside an npz as a JSON string under the key ``meta``
 file format version ``FORMAT``.
 
 A result file that is missing, truncated, corrupt or of another format version is reported as
-``InputFileError`` naming its path and the rule that makes it (``PRODUCERS``), never as a bare
-zip or JSON traceback.
+``InputFileError`` naming its path and the rule that makes it (``producer``: from the job's
+provenance, or the manifest that lists it), never as a bare zip or JSON traceback.
 """
 
 from __future__ import annotations
 
 import json
-import re
 import zipfile
 import zlib
 from pathlib import Path
@@ -22,28 +21,29 @@ if TYPE_CHECKING:
     import pandas as pd
 
 FORMAT = 2  # version of the npz layout (2: canonical modes, decimated histories)
-PRODUCERS = {  # result path pattern -> the rule that writes it
-    r"results/modal/[^/]+\.npz$": "modal",
-    r"results/sim/[^/]+\.npz$": "simulate",
-    r"results/metrics/modal\.json$": "modal_summary",
-    r"results/metrics/local_modes\.json$": "local_study",
-    r"results/metrics/[^/]+\.json$": "metrics",
-    r"results/identification/design/[^/]+$": "identification_design",
-    r"results/identification/[^/]+$": "identify",
-    r"results/studies/convergence\.csv$": "convergence",
-    r"results/uq/batches/[^/]+$": "uq_batch",
-    r"results/uq/[^/]+$": "uq",
-}
+PRODUCERS: dict[str, str] = {}  # input path -> its rule, set by a job from its provenance
+MANIFESTS = Path("results/provenance")  # where every job's manifest lists its outputs
 
 
 class InputFileError(OSError):
     """A result file is missing, unreadable or of another format version."""
 
 
-def producer(path: Path | str) -> str:
-    """The rule that writes ``path`` (by its place under results/), or "" if none is known."""
+def producer(path: Path | str, manifests: Path | str | None = None) -> str:
+    """The rule that writes ``path``: the one the running job's provenance names
+    (``PRODUCERS``, set by ``provenance.job``), else the rule of the manifest under
+    ``manifests`` that lists it as an output, else "" (a file no job has made yet)."""
     text = Path(path).as_posix()
-    return next((rule for pat, rule in PRODUCERS.items() if re.search(pat, text)), "")
+    if text in PRODUCERS:
+        return PRODUCERS[text]
+    for manifest in sorted(Path(MANIFESTS if manifests is None else manifests).rglob("*.json")):
+        try:
+            record = json.loads(manifest.read_text())
+        except (OSError, ValueError):
+            continue
+        if text in record.get("outputs", {}):
+            return str(record.get("rule", ""))
+    return ""
 
 
 def _input_error(path: Path | str, what: str) -> InputFileError:

@@ -7,6 +7,7 @@ from typing import Any
 
 from ..analysis import local_study, metrics
 from ..analysis.modal_facts import summary
+from ..catalogue import PAPER
 from . import io
 
 
@@ -21,7 +22,8 @@ def modal_summary_stage(
 ) -> None:
     """Modal facts of Table 2 and Fig. 6 for the comparison."""
     (a, meta_a), (b, meta_b) = io.load_npz(npz_a), io.load_npz(npz_b)
-    counts = {"A": meta_a["element_counts"]["total"], "B": meta_b["element_counts"]["total"]}
+    metas = zip(PAPER, (meta_a, meta_b), strict=True)
+    counts = {m: meta["element_counts"]["total"] for m, meta in metas}
     io.save_json(json, summary(a, b, counts, wavelengths))
 
 

@@ -19,6 +19,7 @@ import numpy as np
 
 from ..analysis.signals import amplitude_spectrum, band_peak, lowpass
 from ..analysis.studies import resonance_speeds
+from ..catalogue import PAPER
 from . import io
 
 
@@ -27,7 +28,7 @@ def speed_sweep_values(
 ) -> dict[str, Any]:
     """Worst speed of the F-rail's 80 Hz acceleration (model A) and the nearest resonance."""
     sweep = io.load_table(sweep_csv)
-    a = sweep[sweep["model"] == "A"].set_index("speed_kmh")
+    a = sweep[sweep["model"] == PAPER.track].set_index("speed_kmh")
     worst = float(a["rail_acc80_max"].idxmax())
     modal = io.load_json(modal_json)
     local = float(np.median([v["freq"] for v in modal["local"].values()]))

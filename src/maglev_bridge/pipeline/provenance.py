@@ -188,6 +188,17 @@ def _read_manifest(path: Path | str) -> dict[str, Any]:
     return manifest
 
 
+def producers(provenance: Mapping[str, Any]) -> dict[str, str]:
+    """Input path -> the rule that makes it, from the manifests a job's provenance expects
+    (``manifest_path``: results/provenance/<rule>.json or <rule>/<wildcards>.json)."""
+    out = {}
+    for path, expected in provenance["inputs"].items():
+        if "manifest" in expected:
+            rel = Path(expected["manifest"]).relative_to(MANIFESTS)
+            out[path] = rel.parts[0] if len(rel.parts) > 1 else rel.stem
+    return out
+
+
 def check_inputs(provenance: Mapping[str, Any]) -> None:
     """Refuse a job's inputs that are not what its fingerprint was computed from: for each
     input made by a rule, its producer's manifest must carry the expected fingerprint and the
@@ -294,11 +305,13 @@ def job(sm: Any):
     """The frame of every Snakemake adapter: log to the rule's log, refuse inputs that do not
     match their provenance, run the stage, then write the job's manifest. A rule without a
     ``provenance`` param (one a user wrote without ``job_params``) is only logged."""
+    from . import io
     from .log import log_to
 
     provenance = sm.params.get("provenance")
     with log_to(sm.log[0] if sm.log else None):
         if provenance is not None:
+            io.PRODUCERS.update(producers(provenance))
             check_inputs(provenance)
         yield
         if provenance is not None and "manifest" in sm.output.keys():

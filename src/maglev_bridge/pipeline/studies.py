@@ -10,6 +10,7 @@ import numpy as np
 import pandas as pd
 
 from ..analysis import studies
+from ..catalogue import KINDS
 from ..structure.bridge import build, with_track
 from ..structure.description import mesh
 from ..structure.static import uniform_line_load
@@ -50,20 +51,20 @@ def _model_order(models: dict[str, Any]):
     return lambda col: col.map(order) if col.name == "model" else col
 
 
-def structures_stage(
+def sweep_stage(
     metric_jsons: list[str | Path],
     models: dict[str, dict[str, Any]],
     train_cfg: dict[str, Any],
     csv: str | Path,
 ) -> None:
-    """Structures against speed (study ``viaduct``): ``sweep_table`` plus each structure's
-    length and spans."""
+    """Models against speed (kind ``sweep``, e.g. study ``viaduct``): ``sweep_table`` plus the
+    number and first length of each structure's spans."""
     table = sweep_table(metric_jsons, models, train_cfg)
     spans = {m: s["structure"]["spans"] for m, s in models.items()}
     table.insert(3, "n_spans", table["model"].map(lambda m: len(spans[m])))
     table.insert(4, "span_m", table["model"].map(lambda m: spans[m][0]))
     io.save_table(csv, table)
-    log.info("structures against speed: %d runs of %s", len(table), ", ".join(models))
+    log.info("models against speed: %d runs of %s", len(table), ", ".join(models))
 
 
 def speed_sweep_stage(
@@ -139,3 +140,25 @@ def collect_metrics(metric_jsons: list[str | Path], csv: str | Path) -> None:
     """A study table from any set of runs: one row of the common metrics per case."""
     rows = studies.metric_rows([io.load_json(p) for p in metric_jsons])
     io.save_table(csv, pd.DataFrame(rows))
+
+
+def study_stage(
+    kind: str, inputs: dict[str, Any], params: dict[str, Any], csv: str | Path
+) -> dict[str, Any]:
+    """The table of a study of ``kind`` (``catalogue.KINDS``) from its rule's inputs and
+    params, and the extra params of its figure."""
+    if kind == "speed_sweep":
+        info = speed_sweep_stage(
+            inputs["metrics"], inputs["modal"], params["models"], params["track"],
+            params["train"], csv,
+        )  # fmt: skip
+        return {"marks": info["resonance"]}
+    if kind == "sweep":
+        sweep_stage(inputs["metrics"], params["models"], params["train"], csv)
+    elif kind == "irregularity":
+        irregularity_stage(inputs["metrics"], csv)
+    elif kind == "track_parameters":
+        track_parameter_stage(params["variants"], inputs["modal"], inputs["metrics"], csv)
+    else:
+        raise ValueError(f"study kind {kind!r} is unknown (known: {list(KINDS)})")
+    return {}

@@ -42,7 +42,9 @@ def _decorate(ax, panel: dict) -> None:
         ax.set_ylim(*panel["ylim"])
     if panel.get("logy"):
         ax.set_yscale("log")
-    if len(panel["lines"]) > 1 or panel.get("legend"):
+    if panel.get("legend_outside"):
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7)
+    elif len(panel["lines"]) > 1 or panel.get("legend"):
         where = "lower left" if panel.get("logy") else "upper right"
         ax.legend(loc=panel.get("legend_loc", where), ncol=panel.get("ncol", 1))
 
@@ -55,29 +57,24 @@ def panels(
     sharex: bool = True,
     phase_legend: bool = False,
 ) -> Figure:
-    """A column of panels; each panel dict has ``lines`` [(x, y, label)] already in the units of
-    its ``ylabel`` ([mm], [kN] ...), optional ``scale`` (y multiplier for display), ``title``,
-    ``xlabel`` (per panel, for mixed time/frequency columns), ``xlim``, ``ylim``, ``logy``,
-    ``vlines`` [(x, label)] and ``phases`` {name: (t0, t1)} shading when the train enters,
-    covers and leaves the span."""
+    """A column of panels; each panel dict has ``lines`` [(x, y, label)] (or (x, y, label,
+    matplotlib style keywords)) already in the units of its ``ylabel`` ([mm], [kN] ...),
+    optional ``scale`` (y multiplier for display), ``title``, ``xlabel`` (per panel, for mixed
+    time/frequency columns), ``xlim``, ``ylim``, ``logy``, ``legend_outside`` (right of the
+    axes), ``vlines`` [(x, label)] and ``phases`` {name: (t0, t1)} shading when the train
+    enters, covers and leaves the span."""
     fig, axes = plt.subplots(
         len(rows), 1, figsize=(width, height * len(rows)), sharex=sharex, squeeze=False
     )
     for ax, panel in zip(axes[:, 0], rows, strict=True):
         scale = panel.get("scale", 1.0)
-        for k, (x, y, label) in enumerate(panel["lines"]):  # dashes keep overlaps visible
+        for k, (x, y, label, *style) in enumerate(panel["lines"]):  # dashes: overlaps show
             x, y = np.asarray(x), scale * np.asarray(y)
             if "xlim" in panel:  # autoscale y on what is shown
                 keep = (x >= panel["xlim"][0]) & (x <= panel["xlim"][1])
                 x, y = x[keep], y[keep]
-            ax.plot(
-                x,
-                y,
-                label=label,
-                lw=panel.get("lw", 0.9),
-                ls=LINE_STYLES[k % len(LINE_STYLES)],
-                zorder=3 - 0.1 * k,
-            )
+            kw = {"lw": panel.get("lw", 0.9), "ls": LINE_STYLES[k % len(LINE_STYLES)]}
+            ax.plot(x, y, label=label, zorder=3 - 0.1 * k, **(kw | (style[0] if style else {})))
         _decorate(ax, panel)
     if xlabel:
         axes[-1, 0].set_xlabel(xlabel)
@@ -104,8 +101,9 @@ def spread(table, columns: list[tuple[str, float, str]]) -> Figure:
     axes = axes.ravel()
     for ax in axes[len(columns) :]:
         ax.set_visible(False)
+    models = list(dict.fromkeys(table["model"]))
     for ax, (col, scale, label) in zip(axes, columns, strict=False):
-        for k, model in enumerate(("A", "B")):
+        for k, model in enumerate(models):
             t = table[table["model"] == model]
             smooth = t[t["seed"].isna()][col] * scale
             rough = t[t["seed"].notna()][col] * scale
@@ -120,8 +118,8 @@ def spread(table, columns: list[tuple[str, float, str]]) -> Figure:
                 )
             if smooth.notna().any():
                 ax.plot([k], smooth, "s", ms=5, color="k", label="smooth" if k == 0 else None)
-        ax.set_xticks([0, 1], ["A", "B"])
-        ax.set_xlim(-0.5, 1.5)
+        ax.set_xticks(range(len(models)), models)
+        ax.set_xlim(-0.5, len(models) - 0.5)
         ax.set_title(label)
         ax.grid(axis="x", visible=False)
     axes[0].legend(loc="best", fontsize=6)

@@ -5,7 +5,8 @@ is drawn as ``plot(**data(**loaded inputs, **params))`` (``pipeline.figures.figu
 Rule ``all`` builds the figures of the groups its config asks for, and the Snakefile reads the
 stems from here. Functions are named as ``module.function`` within ``report`` and imported
 only when a figure is drawn, so reading the registry (every Snakemake start) costs nothing.
-A new figure is one entry here, its data function and one rule.
+A new figure is one entry here, its data function and one rule; a study's figure is named by
+its entry of ``maglev_bridge.catalogue.STUDIES`` (group ``study``, named after its rule).
 """
 
 from __future__ import annotations
@@ -15,6 +16,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
 from typing import Any
+
+from ..catalogue import STUDIES
 
 
 @dataclass(frozen=True)
@@ -28,6 +31,7 @@ class FigureSpec:
     plot: str = "plotting.panels"
     group: str = "paper"
     fixed: tuple[tuple[str, Any], ...] = ()
+    caption: str = ""
 
     def modules(self) -> list[str]:
         """The ``report`` modules (file stems) that hold its data and plot functions."""
@@ -77,19 +81,11 @@ FIGURES: dict[str, FigureSpec] = {
         "fig12_force_spectra_identified", "run_figures.force_spectra", group="identified"
     ),
     "uq_forest": FigureSpec("uq_forest", "study_figures.uq_forest", "plotting.forest", "uq"),
-    "speed_sweep": FigureSpec("study_speed_sweep", "study_figures.speed_sweep", group="study"),
-    "irregularity_study": FigureSpec(
-        "study_irregularity", "study_figures.irregularity_spread", "plotting.spread", "study"
-    ),
-    "track_parameters": FigureSpec(
-        "study_track_parameters",
-        "study_figures.track_parameters",
-        "plotting.design_chart",
-        "study",
-    ),
-    "viaduct": FigureSpec("study_viaduct", "study_figures.structures_vs_speed", group="study"),
     # any study table as bars per case: a rule sets params figure="case_chart", columns, scales
     "case_chart": FigureSpec("", "study_figures.case_chart", "plotting.case_bars", "any"),
+}
+FIGURES |= {
+    s.rule: FigureSpec(s.stem, s.data, s.plot, "study", caption=s.caption) for s in STUDIES.values()
 }
 
 

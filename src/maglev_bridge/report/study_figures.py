@@ -70,35 +70,35 @@ def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, 
 
 
 def structures_vs_speed(csv: pd.DataFrame) -> dict[str, Any]:
-    """Study ``viaduct``: each structure's responses at its output point against speed."""
-    t = csv
+    """Study ``viaduct``: each structure's responses at its output point against speed; one
+    colour and marker per model (hollow, of two sizes: coinciding runs stay visible), solid the
+    bridge, dashed the F-rail."""
+    models = list(dict.fromkeys(csv["model"]))
+    style = {m: {"color": f"C{k}", "marker": "osD^v"[k % 5], "mfc": "none", "ms": 4 + 2 * (k % 2)}
+             for k, m in enumerate(models)}  # fmt: skip
+
+    def lines(column, what, ls="-", scale=1.0):
+        return [
+            (x, y, label, style[label.split("model ")[1]] | {"ls": ls})
+            for x, y, label in _by_model(csv, column, scale, what)
+        ]
+
+    def both(band):
+        return lines(f"bridge_{band}_max", "bridge") + lines(f"rail_{band}_max", "F-rail", "--")
+
     rows = [
-        {
-            "lines": _by_model(t, "bridge_defl_max", 1e3),
-            "ylabel": "max deflection [mm]",
-            "title": "bridge deflection at the output point",
-        },
-        {
-            "lines": _by_model(t, "bridge_acc20_max")
-            + _by_model(t, "rail_acc20_max", what="F-rail"),
-            "ylabel": ACC,
-            "title": "max acceleration, 20 Hz low-pass",
-            "logy": True,
-        },
-        {
-            "lines": _by_model(t, "bridge_acc80_max")
-            + _by_model(t, "rail_acc80_max", what="F-rail"),
-            "ylabel": ACC,
-            "title": "max acceleration, 80 Hz low-pass",
-            "logy": True,
-        },
-        {
-            "lines": _by_model(t, "force_std", what="force"),
-            "ylabel": "std [N]",
-            "title": "suspension-force fluctuation (leading point)",
-        },
-    ]
-    return {"rows": rows, "xlabel": "speed [km/h]", "height": 1.75}
+        {"lines": lines("bridge_defl_max", "bridge", scale=1e3), "ylabel": "max defl. [mm]",
+         "title": "bridge deflection at the output point"},
+        {"lines": both("acc20"), "ylabel": ACC, "title": "max acceleration, 20 Hz low-pass",
+         "logy": True},
+        {"lines": both("acc80"), "ylabel": ACC, "title": "max acceleration, 80 Hz low-pass",
+         "logy": True},
+        {"lines": lines("force_std", "force"), "ylabel": "std [N]",
+         "title": "suspension-force fluctuation (leading point)"},
+    ]  # fmt: skip
+    for r in rows:
+        r["legend_outside"] = True
+    return {"rows": rows, "xlabel": "speed [km/h]", "height": 1.75, "width": 8.0}
 
 
 def irregularity_spread(csv: pd.DataFrame) -> dict[str, Any]:

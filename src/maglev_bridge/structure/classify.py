@@ -75,7 +75,7 @@ def describe_global(w_lines: np.ndarray, vertical_share: float, diaphragm_share:
     if diaphragm_share > 0.5:
         return "diaphragm bending"
     if vertical_share < 0.3:  # diaphragms share the twist of a grillage; a lone girder's is pure
-        return "girder torsion" + (" with diaphragm bending" if diaphragm_share > 0.01 else "")
+        return "girder torsion" + (" with diaphragm bending" if diaphragm_share > 0 else "")
     energy = (w_lines**2).sum(axis=1)
     main = w_lines[np.argmax(energy)]
     significant = main[np.abs(main) > 0.05 * np.abs(main).max()]

@@ -1,0 +1,102 @@
+"""The catalogue (``maglev_bridge.catalogue``) names what the project builds once: no model name
+is typed anywhere else in src/ or workflow/, and the schema, the cases, the study rules and the
+figures derive their studies from it."""
+
+import ast
+import re
+from pathlib import Path
+
+import pytest
+
+from maglev_bridge import catalogue
+from maglev_bridge.pipeline import cases
+from maglev_bridge.pipeline.config import load_schema
+from maglev_bridge.pipeline.provenance import imported_modules
+from maglev_bridge.report.registry import FIGURES
+
+ROOT = Path(__file__).resolve().parents[2]
+MODEL_NAMES = set(catalogue.PAPER)
+# a string equal to a model name that is not one: the girder section's area, bridge.girder.A
+NOT_A_MODEL = {("src/maglev_bridge/structure/bridge.py", "girder_section")}
+
+
+def python_literals(path: Path, root: Path) -> list[str]:
+    """'file:line' of every string constant equal to a model name, outside NOT_A_MODEL."""
+    rel = path.relative_to(root).as_posix()
+    tree = ast.parse(path.read_text())
+    skipped = [
+        range(f.lineno, f.end_lineno + 1)
+        for f in ast.walk(tree)
+        if isinstance(f, ast.FunctionDef) and (rel, f.name) in NOT_A_MODEL
+    ]
+    lines = {
+        node.lineno
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Constant) and node.value in MODEL_NAMES
+        and not any(node.lineno in r for r in skipped)
+    }  # fmt: skip
+    return [f"{rel}:{n}" for n in sorted(lines)]
+
+
+def snakemake_literals(path: Path, root: Path) -> list[str]:
+    """'file:line' of every quoted model name outside comments in a Snakemake file."""
+    names = "|".join(sorted(MODEL_NAMES))
+    pattern = re.compile(rf"""["']({names})["']""")
+    lines = path.read_text().splitlines()
+    rel = path.relative_to(root).as_posix()
+    return [f"{rel}:{i}" for i, line in enumerate(lines, 1) if pattern.search(line.split("#")[0])]
+
+
+def model_literals(root: Path) -> list[str]:
+    found = []
+    for path in sorted((root / "src").rglob("*.py")):
+        if path.name != "catalogue.py":
+            found += python_literals(path, root)
+    for path in sorted((root / "workflow").rglob("*")):
+        if path.suffix == ".py":
+            found += python_literals(path, root)
+        elif path.suffix == ".smk" or path.name == "Snakefile":
+            found += snakemake_literals(path, root)
+    return found + snakemake_literals(root / "Snakefile", root)
+
+
+def test_no_model_name_is_typed_outside_the_catalogue():
+    assert model_literals(ROOT) == []
+
+
+def test_a_typed_model_name_is_found(tmp_path):
+    (tmp_path / "src/maglev_bridge/report").mkdir(parents=True)
+    (tmp_path / "workflow/rules").mkdir(parents=True)
+    (tmp_path / "src/maglev_bridge/report/x.py").write_text('M = {"A": 1}\n# "B" in a comment\n')
+    (tmp_path / "workflow/rules/x.smk").write_text('x = case_sim("B")  # "A"\n')
+    (tmp_path / "Snakefile").write_text("# nothing\n")
+    assert model_literals(tmp_path) == [
+        "src/maglev_bridge/report/x.py:1",
+        "workflow/rules/x.smk:1",
+    ]
+
+
+def test_the_catalogue_imports_no_floor():
+    """Every floor reads the catalogue, so it may import nothing of the package."""
+    assert imported_modules(ROOT / "src/maglev_bridge/catalogue.py", ROOT / "src") == set()
+
+
+def test_schema_cases_and_figures_derive_their_studies_from_the_catalogue():
+    schema = load_schema()
+    sections = schema["properties"]["studies"]["properties"]
+    assert set(sections) == set(catalogue.STUDIES)
+    for name, study in catalogue.STUDIES.items():
+        assert study.kind in catalogue.KINDS and study.kind in cases.EXPANSIONS
+        assert sections[name] == {"$ref": f"#/$defs/study_{study.kind}"}
+        assert f"study_{study.kind}" in schema["$defs"]
+        spec = FIGURES[study.rule]
+        assert (spec.stem, spec.data, spec.group) == (study.stem, study.data, "study")
+        assert catalogue.study_of_rule(study.rule) == (name, study)
+
+
+def test_an_unknown_study_is_refused_naming_it(config):
+    with pytest.raises(ValueError, match=r"rule 'viaductt' is not a study rule \(known: \["):
+        catalogue.study_of_rule("viaductt")
+    bad = config | {"studies": {"viaductt": {"models": ["viaduct"], "speeds_kmh": [100.0]}}}
+    with pytest.raises(ValueError, match=r"config key 'studies.viaductt': not a study"):
+        cases.expand(bad)
