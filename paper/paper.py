@@ -366,41 +366,60 @@ if have("studies/track_parameters.csv"):
 if have("studies/viaduct.csv"):
     from maglev_bridge.analysis.studies import structure_ratios
 
-    vt = pd.read_csv(studies_dir / "viaduct.csv")
+    vt = pd.read_csv(studies_dir / "viaduct.csv", keep_default_na=False)
     spans = vt.drop_duplicates("model").set_index("model")
     multi = spans[spans["n_spans"] > 1]
-    twin = spans[(spans["n_spans"] == 1) & spans["span_m"].isin(multi["span_m"])]
-    if len(multi) and len(twin):
-        viaduct, single = multi.index[0], twin.index[0]
-        rows = {"bridge_defl_max": "bridge_defl_A", "bridge_acc20_max": "bridge_acc20_A",
-                "bridge_acc80_max": "bridge_acc80_A", "rail_acc20_max": "rail_acc20_A",
-                "rail_acc80_max": "rail_acc80_A"}
-        ratios = structure_ratios(
-            vt, viaduct, single, {m: REPORTED[r]["tolerance"]["rel"] for m, r in rows.items()})
-        by = ratios.groupby("metric", sort=False)
-        words = {"bridge_defl_max": "bridge deflection", "bridge_acc20_max": "20 Hz bridge acc.",
-                 "bridge_acc80_max": "80 Hz bridge acc.", "rail_acc20_max": "20 Hz F-rail acc.",
-                 "rail_acc80_max": "80 Hz F-rail acc."}
-        parts = [f"{words[m]} x{g['ratio'].min():.2f}-{g['ratio'].max():.2f}" for m, g in by]
-        beyond = [f"{words[m]} (tolerance {100 * g['tolerance'].iloc[0]:.0f} %)"
-                  for m, g in by if g["beyond"].any()]
-        v0, v1 = vt["speed_kmh"].min(), vt["speed_kmh"].max()
-        display(Markdown(
+    alone = spans[(spans["n_spans"] == 1) & spans["span_m"].isin(multi["span_m"])]
+    free, cont = (alone[alone["rail_ends"] == e].index for e in ("free", "continuous"))
+    rows = {"bridge_defl_max": "bridge_defl_A", "bridge_acc20_max": "bridge_acc20_A",
+            "bridge_acc80_max": "bridge_acc80_A", "rail_acc20_max": "rail_acc20_A",
+            "rail_acc80_max": "rail_acc80_A"}
+    words = {"bridge_defl_max": "bridge deflection",
+             "bridge_acc20_max": "bridge acceleration (20 Hz)",
+             "bridge_acc80_max": "bridge acceleration (80 Hz)",
+             "rail_acc20_max": "F-rail acceleration (20 Hz)",
+             "rail_acc80_max": "F-rail acceleration (80 Hz)"}
+    tolerances = {m: REPORTED[r]["tolerance"]["rel"] for m, r in rows.items()}
+
+    def against(reference):
+        """(ratio ranges, metrics beyond the paper row's tolerance) of the viaduct over one."""
+        by = structure_ratios(vt, multi.index[0], reference, tolerances).groupby(
+            "metric", sort=False)
+        ranges = "; ".join(f"{words[m]} x{g['ratio'].min():.2f}-{g['ratio'].max():.2f}"
+                           for m, g in by)
+        return ranges, [m for m, g in by if g["beyond"].any()]
+
+    if len(multi) and len(free):
+        viaduct, v0, v1 = multi.index[0], vt["speed_kmh"].min(), vt["speed_kmh"].max()
+        ranges, beyond = against(free[0])
+        text = (
             f"**A viaduct against a single span** ({v0:.0f}-{v1:.0f} km/h, single track). "
             f"`{viaduct}` is {int(spans.loc[viaduct, 'n_spans'])} simply supported "
             f"{spans.loc[viaduct, 'span_m']:g} m girders in sequence with the F-rail running on "
             "over the joints, its responses taken at the middle span's centre; "
-            f"`{single}` is the same girder alone with the paper's free F-rail ends on the span. "
-            "Viaduct over single span: " + "; ".join(parts) + ". "
+            f"`{free[0]}` is the same girder alone with the paper's free F-rail ends on the "
+            f"span. Viaduct over single span: {ranges}. "
             + ("Beyond the tolerance the paper's row of that quantity is held to: "
-               + ", ".join(beyond) + ". The free rail ends of the single-span model (the "
-               "paper's) set these numbers, not the girder."
-               if beyond else "Every ratio lies within the tolerance of the paper's row of that "
-               "quantity: the free rail ends of the single-span model change no number beyond it.")
-            + " Each structure is one entry of the configuration's `structures` section and one "
-            "of `models`, without code."))
+               + ", ".join(f"{words[m]} ({100 * tolerances[m]:.0f} %)" for m in beyond) + ". "
+               if beyond else "Every ratio lies within the tolerance of the paper's row of "
+               "that quantity. "))
+        if len(cont) and beyond:
+            ranges_c, beyond_c = against(cont[0])
+            explained = [m for m in beyond if m not in beyond_c]
+            text += (
+                f"Against `{cont[0]}`, the same span with the rail running on over rigid "
+                f"approach beds (the free ends switched off): {ranges_c}. "
+                + (f"The free rail ends of the single-span model (the paper's) account for "
+                   f"{', '.join(words[m] for m in explained)}" if explained else
+                   "The free rail ends account for none of them")
+                + (f"; {', '.join(words[m] for m in beyond_c)} still differ beyond the "
+                   "tolerance with a continuous rail: the neighbouring girders, not isolated "
+                   "further here." if beyond_c else "."))
+        display(Markdown(text + " Each structure is one entry of the configuration's "
+                         "`structures` section and one of `models`, without code."))
         figure("study_viaduct", "Structures against speed ("
                + ", ".join(f"`{m}`: {int(r['n_spans'])} x {r['span_m']:g} m"
+                           + (f", {r['rail_ends']} rail" if r["rail_ends"] else "")
                            for m, r in spans.iterrows())
                + "): bridge and F-rail responses at each structure's output point and the "
                "leading point's suspension-force fluctuation.")

@@ -17,12 +17,14 @@ def test_overrides_and_table1(tmp_path):
     ran["bridge"]["damping"]["zeta"] = 0.03  # an override
     ran["bridge"]["damping"]["f_pair"] = [7.0, 70.0]  # set to its default
     ran["cases"]["A_130"] = {"model": "A", "speed_kmh": 130.0}  # a key the default lacks
+    ran["cases"]["B_100"]["speed_kmh"] = 90.0  # inside a row written as one flow mapping
     resolved, csv = tmp_path / "resolved.yaml", tmp_path / "table1.csv"
     resolved_config(ran, CONFIG, resolved)
     overrides = yaml.safe_load(resolved.read_text())["overrides"]
     assert overrides == {
         "bridge.damping.zeta": {"default": 0.02, "value": 0.03},
         "cases.A_130": {"default": None, "value": {"model": "A", "speed_kmh": 130.0}},
+        "cases.B_100.speed_kmh": {"default": 100.0, "value": 90.0},
     }
     table1(resolved, CONFIG, csv)
     rows = pd.read_csv(csv).set_index("parameter")
@@ -30,6 +32,13 @@ def test_overrides_and_table1(tmp_path):
     assert rows.loc["bridge.damping.zeta", "source"] == "override"
     assert rows.loc["bridge.damping.zeta", "reason"].startswith("default 0.02: assumed: ")
     assert rows.loc["bridge.damping.f_pair", "source"] == "assumed"  # not an override
+    # the row that holds a changed sub-key shows the whole entry as it ran
+    assert rows.loc["cases.B_100", "value"] == "{model: B, speed_kmh: 90.0}"
+    assert rows.loc["cases.B_100", "source"] == "override"
+    # a new entry gets a row of its own
+    assert rows.loc["cases.A_130", "value"] == "{model: A, speed_kmh: 130.0}"
+    assert rows.loc["cases.A_130", "source"] == "override"
+    assert rows.loc["cases.A_130", "reason"] == "a new entry, not in the default config"
 
 
 def test_no_override_leaves_table1_as_the_config_file(tmp_path):

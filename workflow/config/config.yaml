@@ -153,11 +153,12 @@ studies:                        # each study: one entry here + one rule (README 
     support_spacing: [0.8, 1.0, 1.2, 1.4, 1.6]          # m; assumed: around the published 1.2 m (multiples of the 0.2 m girder mesh)
 
   viaduct:                      # structures against speed: the viaduct's middle span against single spans
-    models: [girder25, viaduct, girder30]   # assumed: the viaduct's girder alone, the viaduct, a longer span
+    models: [girder25, girder25_cont, viaduct, girder30]   # assumed: the viaduct's girder alone (free, continuous rail), the viaduct, a longer span
     speeds_kmh: {start: 80.0, stop: 120.0, step: 20.0}   # km/h; assumed: around the paper's 100 km/h
 
 variants:                       # named model variants: a base model plus overrides (README "Adding a study")
   A_cont: {base: A, track: {rail_ends: continuous}}   # assumed: the F-rail runs on over rigid approach beds (Fig. 11 for both rail ends)
+  girder25_cont: {base: girder25, track: {rail_ends: continuous}}   # assumed: the 25 m girder with the rail on over rigid approaches (study viaduct: isolates the free rail ends)
 
 cases:                          # name: model, underscore, speed in km/h (README "Adding a case")
   A_100: {model: A, speed_kmh: 100.0}   # published: seed, 100 km/h, model A

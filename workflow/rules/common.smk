@@ -24,7 +24,6 @@ from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.guards import run_size
 from maglev_bridge.catalogue import PAPER, STUDIES
 from maglev_bridge.pipeline import provenance as prov
-from maglev_bridge.structure.bridge import model_sections as bridge_model_sections
 from snakemake.iocontainers import Wildcards
 from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS
 
@@ -167,9 +166,9 @@ def built_from(models):
 
 
 def study_models(study):
-    """What a model of a study is built from (``structure.bridge.model_sections``), per model."""
+    """What each model or variant of a study is built from (``pipeline.cases.modal_sections``)."""
     spec = config.get("studies", {}).get(study, {})
-    return {m: bridge_model_sections(config, m) for m in spec.get("models", [])}
+    return {m: modal_sections(config, VARIANTS, m) for m in spec.get("models", [])}
 
 
 def study_targets():

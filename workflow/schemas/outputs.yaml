@@ -17,6 +17,7 @@ quantities:
   variant: [-, "model variant of a track-parameter row"]
   n_spans: [-, "girders in sequence of the model's structure"]
   span_m: [m, "length of the structure's first girder"]
+  rail_ends: [-, "the F-rail's ends (config track.rail_ends: free or continuous; empty without F-rail)"]
   # deflections (downward positive, maxima over the passage)
   bridge_defl_max: [m, "max mid-span bridge deflection"]
   rail_defl_max: [m, "max mid-span F-rail deflection (model A)"]
@@ -178,7 +179,7 @@ files:
   results/studies/track_parameters.csv: [variant, k_support, support_spacing, case, local_min_hz,
     local_median_hz, n_local_below_100, rail_local_share, rail_local_defl_max, bridge_acc80_max,
     bridge_acc_local_amp, rail_acc80_max, force_local_amp]
-  results/studies/viaduct.csv: [case, model, speed_kmh, n_spans, span_m, bridge_defl_max,
+  results/studies/viaduct.csv: [case, model, speed_kmh, n_spans, span_m, rail_ends, bridge_defl_max,
     static_defl, daf, bridge_acc20_max, bridge_acc80_max, rail_acc20_max, rail_acc80_max,
     rail_local_defl_max, force_std, gap_std, force_local_amp, bridge_acc_local_amp]
   results/studies/convergence.csv: [set, model, dt, f_max, n_modes, bridge_acc80_max,

@@ -139,14 +139,15 @@ def _model_references(config: dict[str, Any]) -> list[str]:
         for v, e in config.get("variants", {}).items()
         if e["base"] not in models
     ]
+    known = {**models, **config.get("variants", {})}  # a study may run a model or a variant
     for study, spec in config.get("studies", {}).items():
         for key, value in spec.items():
             if key in ("model", "models"):
                 bad += [
-                    f"config key 'studies.{study}.{key}': {m!r} is not an entry of models "
-                    f"(known: {sorted(models)})"
+                    f"config key 'studies.{study}.{key}': {m!r} is not an entry of models or "
+                    f"variants (known: {sorted(known)})"
                     for m in ([value] if key == "model" else value)
-                    if m not in models
+                    if m not in known
                 ]
     tp = config.get("studies", {}).get("track_parameters")
     if tp and tp["model"] in models and models[tp["model"]]["track"] != "f_rail":

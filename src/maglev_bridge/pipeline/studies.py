@@ -58,11 +58,14 @@ def sweep_stage(
     csv: str | Path,
 ) -> None:
     """Models against speed (kind ``sweep``, e.g. study ``viaduct``): ``sweep_table`` plus the
-    number and first length of each structure's spans."""
+    number and first length of each structure's spans and its F-rail's ends (empty without
+    one)."""
     table = sweep_table(metric_jsons, models, train_cfg)
     spans = {m: s["structure"]["spans"] for m, s in models.items()}
+    ends = {m: s["track"]["rail_ends"] if "track" in s else "" for m, s in models.items()}
     table.insert(3, "n_spans", table["model"].map(lambda m: len(spans[m])))
     table.insert(4, "span_m", table["model"].map(lambda m: spans[m][0]))
+    table.insert(5, "rail_ends", table["model"].map(ends))
     io.save_table(csv, table)
     log.info("models against speed: %d runs of %s", len(table), ", ".join(models))
 

@@ -32,14 +32,31 @@ def table1(resolved: str | Path, config_file: str | Path, csv: str | Path) -> No
     import yaml
 
     ran = yaml.safe_load(Path(resolved).read_text())
-    overrides = ran.get("overrides", {})
     rows = parameter_table(config_file)
-    for row in rows:
-        if row["parameter"] in overrides:
+    by_name = {row["parameter"]: row for row in rows}
+    for key in ran.get("overrides", {}):
+        parts = key.split(".")
+        # the row of the key itself, or of the flow mapping that holds it (cases.A_100)
+        name = next((".".join(parts[:n]) for n in range(len(parts), 0, -1)
+                     if ".".join(parts[:n]) in by_name), None)  # fmt: skip
+        if name is None:  # a key the default config does not have: a new entry
+            by_name[key] = {"parameter": key, "value": "-", "unit": "-", "source": "override",
+                            "reason": "a new entry, not in the default config"}  # fmt: skip
+            rows.append(by_name[key])
+            name = key
+        row = by_name[name]
+        if row["source"] != "override":
             row["reason"] = f"default {row['value']}: {row['source']}: {row['reason']}"
-            row["value"] = _text(overrides[row["parameter"]]["value"])
             row["source"] = "override"
+        row["value"] = _text(_at(ran, name.split(".")))
     io.save_table(csv, pd.DataFrame(rows))
+
+
+def _at(tree: dict, keys: list[str]) -> object:
+    """The value at a dotted key's parts (a list index where a part is a number)."""
+    for k in keys:
+        tree = tree[int(k)] if isinstance(tree, list) else tree[k]
+    return tree
 
 
 def _text(value: object) -> str:
