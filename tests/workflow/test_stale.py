@@ -99,30 +99,33 @@ def downstream(jobs: dict[str, dict], start: set[str]) -> set[str]:
     return out
 
 
-def test_a_full_run_leaves_nothing_to_do(built):
-    assert scheduled(plan(built)) == set()
+@pytest.fixture(scope="module")
+def built_plan(built):
+    """The plan of the complete run (every job, its inputs and outputs; nothing to do)."""
+    return plan(built)
 
 
-MODULES = [  # one or more per floor, and the modules imported by name or only by the paper
+def test_a_full_run_leaves_nothing_to_do(built_plan):
+    assert scheduled(built_plan) == set()
+
+
+MODULES = [  # one per floor, a module imported by name (drawings) and one every job runs (io);
+    # tests/workflow/test_provenance.py shows every module in some rule's code input
     "structure/elements.py",
     "vehicle/control.py",
     "interaction/kernel.py",
-    "analysis/signals.py",
     "analysis/metrics.py",
-    "report/run_figures.py",
     "report/drawings.py",
     "pipeline/io.py",
-    "pipeline/tables.py",
 ]
 
 
 @pytest.mark.parametrize("module", MODULES)
-def test_a_code_change_reruns_exactly_the_rules_that_import_it(work, module):
+def test_a_code_change_reruns_exactly_the_rules_that_import_it(work, built_plan, module):
     """A comment appended to one module: Snakemake reruns exactly the jobs whose code input
     (their adapter's import closure) holds it, and what is downstream of them."""
     path = f"src/maglev_bridge/{module}"
-    jobs = plan(work)
-    holders = {n for n, j in jobs.items() if path in j["inputs"]}
+    holders = {n for n, j in built_plan.items() if path in j["inputs"]}
     assert holders, f"no job of the targets runs {path}"
     with open(work / path, "a") as f:
         f.write("# a comment: code changed\n")
@@ -143,15 +146,20 @@ CHANGES = {  # an override -> the jobs that read the changed value and no change
 }
 
 
+def test_a_value_set_to_what_it_was_reruns_nothing(built):
+    """In a file that reorders the section's keys too (a dry plan: the built run is kept)."""
+    (built / "same.yaml").write_text("bridge: {damping: {zeta: 0.02, f_pair: [7.0, 70.0]}}\n")
+    assert scheduled(plan(built, "same.yaml")) == set()
+
+
 @pytest.mark.parametrize("override", list(CHANGES))
-def test_a_config_change_reruns_exactly_the_jobs_that_read_it(work, override):
+def test_a_config_change_reruns_exactly_the_jobs_that_read_it(built, override):
     """Each override reruns the jobs that read it (and the config record, which reads every
-    value), plus what is downstream of them, and nothing else; a value set to what it was, in
-    a file that reorders the section's keys, reruns nothing."""
-    (work / "same.yaml").write_text("bridge: {damping: {zeta: 0.02, f_pair: [7.0, 70.0]}}\n")
-    assert scheduled(plan(work, "same.yaml")) == set()
-    (work / "new.yaml").write_text(override + "\n")
-    jobs = plan(work, "new.yaml")
+    value), plus what is downstream of them, and nothing else (a dry plan of the built run,
+    which it leaves as it is)."""
+    new = built / f"new_{list(CHANGES).index(override)}.yaml"
+    new.write_text(override + "\n")
+    jobs = plan(built, new.name)
     assert roots(jobs) == CHANGES[override] | {"resolved_config"}
     assert scheduled(jobs) == downstream(jobs, roots(jobs))
     assert "modal[model=B]" not in scheduled(jobs)
