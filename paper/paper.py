@@ -24,6 +24,7 @@ import yaml
 from IPython.display import HTML, Image, Markdown, display
 
 from maglev_bridge.pipeline import io
+from maglev_bridge.report.registry import FIGURES
 
 ROOT = Path.cwd()
 RES = ROOT / "results"
@@ -59,9 +60,13 @@ def paper(*ids):
 lo, hi = REPORTED["local_band"]["value"]
 
 
-def figure(name, caption):
-    display(Image(filename=str(RES / "figures" / f"{name}.png")))
-    display(Markdown(f"*{caption}*"))
+CAPTIONS = {f.stem: f.caption for f in FIGURES.values()}  # report.registry: one caption each
+
+
+def figure(stem, extra=""):
+    """A figure with its registry caption, and ``extra`` words from this run's numbers."""
+    display(Image(filename=str(RES / "figures" / f"{stem}.png")))
+    display(Markdown(f"*{CAPTIONS[stem]}{' ' + extra if extra else ''}*"))
 
 
 def table(df):
@@ -181,8 +186,8 @@ display(Markdown(
 # ## 3. Modal analysis
 
 # %% tags=["remove-input"]
-figure("fig05_fe_models", f"Fig. 5. FE models: A has {modal['elements_A']} elements, B "
-       f"{modal['elements_B']} (paper: {paper('elements_A', 'elements_B')}).")
+figure("fig05_fe_models", f"A has {modal['elements_A']} elements, B {modal['elements_B']} "
+       f"(paper: {paper('elements_A', 'elements_B')}).")
 display(Markdown(
     f"The fundamental vertical bending frequency is {modal['f1_A']:.3f} Hz in model A and "
     f"{modal['f1_B']:.3f} Hz in model B (paper: {paper('f1_model_A')} Hz). The lowest F-rail local mode is at "
@@ -192,9 +197,9 @@ display(Markdown(
     "bridge mode lies."))
 table(table2)
 display(Markdown("*Table 2. Typical overall modes of A and B and six local F-rail modes of A.*"))
-figure("fig06_modal_distribution", "Fig. 6. Modal distribution of model A within 100 Hz.")
-figure("fig13_local_modes", "Fig. 13. Local F-rail modes (F-rail relative to the girder) "
-       "nearest to 7.2, 6.0 and 4.2 m wavelengths: regular sinusoids between the rail beds.")
+figure("fig06_modal_distribution", f"Modes up to {cfg['modal']['fig06_f_max']:g} Hz.")
+figure("fig13_local_modes", "The modes nearest to wavelengths of "
+       + ", ".join(f"{w:g}" for w in cfg["modal"]["fig13_wavelengths"]) + " m.")
 
 # %% [markdown]
 # ## 4. Dynamic responses at 100 km/h
@@ -206,8 +211,8 @@ display(Markdown(
     f"{A['rail_defl_max'] * mm:.3f} mm overall (paper {paper('rail_defl_A')} mm), of which "
     f"{A['rail_local_defl_max'] * mm:.3f} mm, {100 * A['rail_local_share']:.1f} %, is its local "
     f"deformation (paper {paper('rail_local_defl_A')} mm, {paper('rail_local_share')} %)."))
-figure("fig07_deflections", "Fig. 7. Mid-span dynamic deflections of the F-rail and the bridges.")
-figure("fig08_rail_local_deflection", "Fig. 8. Local deflection of the F-rail (F-rail minus girder).")
+figure("fig07_deflections")
+figure("fig08_rail_local_deflection")
 display(Markdown(
     f"**Accelerations.** After a 20 Hz low-pass the bridge reaches "
     f"{A['bridge_acc20_max']:.4f} m/s² in A and {B['bridge_acc20_max']:.4f} m/s² in B (paper "
@@ -218,8 +223,8 @@ display(Markdown(
     f"an 80 Hz low-pass: bridge {A['bridge_acc80_max']:.3f} (A) and {B['bridge_acc80_max']:.4f} "
     f"m/s² (B), F-rail {A['rail_acc80_max']:.2f} m/s² (paper {paper('bridge_acc80_A', 'bridge_acc80_B', 'rail_acc80_A')}): model A has "
     f"a distinct peak at {A['bridge_acc_local_freq']:.1f} Hz, model B none."))
-figure("fig09_accelerations_20hz", "Fig. 9. Accelerations after a 20 Hz low-pass and their spectra.")
-figure("fig10_accelerations_80hz", "Fig. 10. Accelerations after an 80 Hz low-pass and their spectra.")
+figure("fig09_accelerations_20hz")
+figure("fig10_accelerations_80hz")
 display(Markdown(
     f"**Suspension force and gap** (leading force point). Both fluctuate around the rated "
     f"{A['force_rated'] * kn:.2f} kN and {A['gap_rated'] * mm:.1f} mm, more in A: standard "
@@ -229,8 +234,8 @@ display(Markdown(
     f"bounce (paper {paper('force_peak_1p7')} Hz); in model A's F-rail band the largest force line is at "
     f"{A['force_local_freq']:.1f} Hz ({A['force_local_amp']:.2f} N, "
     f"{A['force_local_prominence']:.1f}x its neighbourhood)."))
-figure("fig11_force_gap", "Fig. 11. Suspension force and gap in time.")
-figure("fig12_force_spectra", "Fig. 12. Spectra of the suspension force.")
+figure("fig11_force_gap")
+figure("fig12_force_spectra")
 rail_ends_case = cfg["paper"].get("rail_ends_case")
 if rail_ends_case and have(f"metrics/{rail_ends_case}.json"):
     from maglev_bridge.structure.bridge import bed_pieces
@@ -246,8 +251,7 @@ if rail_ends_case and have(f"metrics/{rail_ends_case}.json"):
         f"{A['bridge_acc20_max']:.4f} m/s², and the F-rail's after the 80 Hz low-pass "
         f"{cont['rail_acc80_max']:.3f} instead of {A['rail_acc80_max']:.3f} m/s²: that much of "
         "model A's response comes from the magnets arriving at and leaving free rail ends."))
-    figure("fig11_force_gap_rail_ends", "Fig. 11 for model A with free F-rail ends on the span "
-           "(default) and with the rail continuing over rigid approach beds.")
+    figure("fig11_force_gap_rail_ends")
 
 # %% [markdown]
 # ## 5. Causal analysis: the local F-rail modes
@@ -271,11 +275,10 @@ display(Markdown(
     "at f = v/λ (eq. 10), e.g. "
     f"{local['wavelengths']['7.2']['rail_acc_peak_freq']:.2f} Hz for the 7.2 m mode (paper "
     f"{paper('rail_acc_peak_7p2')} Hz, v/λ = {local['wavelengths']['7.2']['excitation_freq_nominal']:.2f} Hz)."))
-figure("fig14_local_mode_accelerations", "Fig. 14. F-rail acceleration carried by the 7.2 and "
-       "4.2 m local modes (20 Hz low-pass) and its spectrum; dashed: v/λ.")
-figure("fig15_generalised_loads", "Fig. 15. Generalised loads of the local modes (20 Hz low-pass).")
-figure("fig16_single_mode_force", "Fig. 16. Suspension force of runs that keep the global modes "
-       "and one local mode pair each.")
+figure("fig14_local_mode_accelerations", "The modes nearest to "
+       + " and ".join(f"{w:g}" for w in cfg["paper"]["fig14_wavelengths"]) + " m.")
+figure("fig15_generalised_loads")
+figure("fig16_single_mode_force")
 
 # %% [markdown]
 # ## 6. Conclusions (as reproduced)
@@ -325,9 +328,7 @@ if have("studies/speed_sweep.csv"):
            f"; no predicted resonance speed lies within {sv['window_kmh']:g} km/h of it")
         + f". Model A fluctuates more than B at "
         f"{int((a['force_std'] > b['force_std']).sum())} of {len(a)} speeds."))
-    figure("study_speed_sweep", "Speed sweep: responses of models A and B against speed; dashed: "
-           "predicted resonance speeds f = v/λ for the bridge's f1 at the module pitch and the "
-           "F-rail's local band at the rail-bed spacing.")
+    figure("study_speed_sweep")
 if have("studies/irregularity.csv"):
     irr = pd.read_csv(studies_dir / "irregularity.csv")
     rough = irr[irr["seed"].notna()].groupby("model")
@@ -340,7 +341,8 @@ if have("studies/irregularity.csv"):
         "smooth guideway, while the bridge's deflection and accelerations change by a few per "
         "cent: the levitation control tracks the long waves, and the short waves are filtered by "
         "the magnet length."))
-    figure("study_irregularity", "Smooth guideway (squares) against five random profiles (dots).")
+    figure("study_irregularity", f"{len(cfg['studies']['irregularity']['seeds'])} profiles per "
+           "model.")
 if have("studies/track_parameters.csv"):
     tp = pd.read_csv(studies_dir / "track_parameters.csv")
     table(tp[["variant", "k_support", "support_spacing", "local_min_hz", "local_median_hz",
@@ -360,9 +362,8 @@ if have("studies/track_parameters.csv"):
         f"{base['bridge_acc_local_amp']:.4f}); the F-rail's 80 Hz acceleration spans "
         f"{tp['rail_acc80_max'].min():.2f}-{tp['rail_acc80_max'].max():.2f} m/s² across the "
         f"variants (default {base['rail_acc80_max']:.2f})."))
-    figure("study_track_parameters", "Design chart: local band, local deflection share, bridge "
-           "and force responses in 55-75 Hz against fastener stiffness (left, 1.2 m spacing) and "
-           "rail-bed spacing (right, 60 MN/m).")
+    figure("study_track_parameters", f"Left at {cfg['track']['support_spacing']:g} m spacing, "
+           f"right at {cfg['track']['k_support'] / 1e6:g} MN/m.")
 if have("studies/viaduct.csv"):
     from maglev_bridge.analysis.studies import structure_ratios
 
@@ -417,12 +418,10 @@ if have("studies/viaduct.csv"):
                    "further here." if beyond_c else "."))
         display(Markdown(text + " Each structure is one entry of the configuration's "
                          "`structures` section and one of `models`, without code."))
-        figure("study_viaduct", "Structures against speed ("
-               + ", ".join(f"`{m}`: {int(r['n_spans'])} x {r['span_m']:g} m"
-                           + (f", {r['rail_ends']} rail" if r["rail_ends"] else "")
-                           for m, r in spans.iterrows())
-               + "): bridge and F-rail responses at each structure's output point and the "
-               "leading point's suspension-force fluctuation.")
+        figure("study_viaduct", "Models: " + ", ".join(
+            f"`{m}`: {int(r['n_spans'])} x {r['span_m']:g} m"
+            + (f", {r['rail_ends']} rail" if r["rail_ends"] else "") for m, r in spans.iterrows())
+            + ".")
 
 # any other study of the catalogue the config runs: its table and its figure, captioned there
 from maglev_bridge.catalogue import STUDIES
@@ -432,7 +431,7 @@ for name in cfg.get("studies", {}):
             f"studies/{name}.csv"):
         display(Markdown(f"**Study `{name}`** (`results/studies/{name}.csv`)."))
         table(pd.read_csv(studies_dir / f"{name}.csv"))
-        figure(STUDIES[name].stem, STUDIES[name].caption)
+        figure(STUDIES[name].stem)
 
 
 # %% [markdown]
@@ -488,10 +487,8 @@ if have("identification/identified.yaml"):
         f"local band adds a line at {f_loc:.1f} Hz ({a_loc:.4f} m/s²). So the fit reaches the "
         "paper's bridge value partly through load-gap passing on the rail-coupled third bending "
         "pair, not through the local band alone."))
-    figure("fig10_accelerations_80hz_identified",
-           "Fig. 10 on the identified set: accelerations after an 80 Hz low-pass.")
-    figure("fig12_force_spectra_identified", "Fig. 12 on the identified set: suspension-force "
-           "spectra.")
+    figure("fig10_accelerations_80hz_identified")
+    figure("fig12_force_spectra_identified")
 bands_path = RES / "uq/bands.csv"
 if have("uq/bands.csv"):
     bands = pd.read_csv(bands_path)
@@ -503,9 +500,7 @@ if have("uq/bands.csv"):
         f"models ({int((samples['stable'] == 0).sum())} refused as linearly unstable). The "
         f"paper's value lies inside the 5-95 % band for {int(numeric['inside'].sum())} of the "
         f"{len(numeric)} numeric rows the two runs determine."))
-    figure("uq_forest", "Every numeric reported value, ours / paper: the paper with its "
-           "tolerance (grey), the 5-95 % band over the unknowns (bar), the default set (circles) "
-           "and the identified set (diamonds). Rows without a band do not depend on the unknowns.")
+    figure("uq_forest")
     top = (indices.sort_values("ST", ascending=False).groupby("id").head(2)
            .sort_values(["id", "ST"], ascending=[True, False]))
     display(Markdown("*Which unknown drives which row* (total Sobol' index ST, the two largest "

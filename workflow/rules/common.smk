@@ -225,6 +225,13 @@ def figure_stems(group):
     return [f.stem for n, f in FIGURE_SPECS.items() if f.group == group and n in FIGURE_RULES]
 
 
+def figure_params(name, **params):
+    """A figure rule's params (``job_params``) and its report caption (the registry's; untracked:
+    a caption change redraws nothing)."""
+    caption = FIGURE_SPECS[name].caption
+    return job_params(name, **params) | {"caption": lambda wildcards, input: caption}
+
+
 def figure(name):
     """PNG (in the Snakemake report) and PDF of figure ``name`` of the registry
     (``maglev_bridge.report.registry``), for a rule's output: **figure(rule name)."""

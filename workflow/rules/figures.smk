@@ -61,7 +61,7 @@ for _name, (_inputs, _params) in FIGURE_RULES.items():
         output:
             **figure(_name),
         params:
-            **job_params(_name, **_params),
+            **figure_params(_name, **_params),
         log:
             f"results/logs/figures/{_name}.log",
         conda:

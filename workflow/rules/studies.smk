@@ -33,7 +33,7 @@ for _study, _spec in STUDIES.items():
             csv=f"results/studies/{_study}.csv",
             **figure(_spec.rule),
         params:
-            **job_params(_spec.rule, **_params),
+            **figure_params(_spec.rule, **_params),
         log:
             f"results/logs/studies/{_study}.log",
         conda:

@@ -28,7 +28,8 @@ from pathlib import Path
 from typing import Any
 
 MANIFEST_FORMAT = 1
-OWN_PARAMS = ("fingerprint", "provenance")  # the params ``job_params`` adds to a rule's own
+OWN_PARAMS = ("fingerprint", "provenance", "caption")  # what ``job_params`` adds (and a figure's
+# report caption, ``figure_params``): not the rule's own params
 MANIFESTS = "results/provenance"
 PACKAGE = "maglev_bridge"
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import importlib
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import partial
 from typing import Any
 
@@ -24,7 +24,8 @@ from ..catalogue import STUDIES
 class FigureSpec:
     """One figure: ``data`` turns loaded results and params into ``plot``'s keyword arguments;
     ``fixed`` are keyword arguments of ``data`` that the figure itself sets; ``group`` says
-    which targets it belongs to (paper, identified, study, uq)."""
+    which targets it belongs to (paper, identified, study, uq); ``caption`` is what the paper
+    and the Snakemake report say under it."""
 
     stem: str
     data: str
@@ -84,6 +85,31 @@ FIGURES: dict[str, FigureSpec] = {
     # any study table as bars per case: a rule sets params figure="case_chart", columns, scales
     "case_chart": FigureSpec("", "study_figures.case_chart", "plotting.case_bars", "any"),
 }
+CAPTIONS = {  # what each figure shows, as the paper and the Snakemake report caption it
+    "fig05": "Fig. 5. FE models: A, the twin box girders with the F-rail track, and B, without it.",
+    "fig06": "Fig. 6. Modal distribution of model A.",
+    "fig07": "Fig. 7. Mid-span dynamic deflections of the F-rail and the bridges.",
+    "fig08": "Fig. 8. Local deflection of the F-rail (F-rail minus girder).",
+    "fig09": "Fig. 9. Accelerations after a 20 Hz low-pass and their spectra.",
+    "fig10": "Fig. 10. Accelerations after an 80 Hz low-pass and their spectra.",
+    "fig11": "Fig. 11. Suspension force and gap in time.",
+    "fig11_rail_ends": "Fig. 11 for model A with free F-rail ends on the span (default) and with "
+    "the rail continuing over rigid approach beds.",
+    "fig12": "Fig. 12. Spectra of the suspension force.",
+    "fig13": "Fig. 13. Local F-rail modes (F-rail relative to the girder): regular sinusoids "
+    "between the rail beds.",
+    "fig14": "Fig. 14. F-rail acceleration carried by single local modes (20 Hz low-pass) and its "
+    "spectrum; dashed: v/λ.",
+    "fig15": "Fig. 15. Generalised loads of the local modes (20 Hz low-pass).",
+    "fig16": "Fig. 16. Suspension force of runs that keep the global modes and one local mode "
+    "pair each.",
+    "fig10_identified": "Fig. 10 on the identified set: accelerations after an 80 Hz low-pass.",
+    "fig12_identified": "Fig. 12 on the identified set: suspension-force spectra.",
+    "uq_forest": "Every numeric reported value, ours / paper: the paper with its tolerance "
+    "(grey), the 5-95 % band over the unknowns (bar), the default set (circles) and the "
+    "identified set (diamonds). Rows without a band do not depend on the unknowns.",
+}
+FIGURES = {n: replace(f, caption=CAPTIONS.get(n, f.caption)) for n, f in FIGURES.items()}
 FIGURES |= {
     s.rule: FigureSpec(s.stem, s.data, s.plot, "study", caption=s.caption) for s in STUDIES.values()
 }
