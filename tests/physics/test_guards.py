@@ -107,6 +107,16 @@ BAD = {
         "structures: {single_box_30: {output: {x: 31.0}}}",
         "config key 'structures.single_box_30.output.x': 31.0 m is off the 30.0 m span 0",
     ),
+    "two diaphragms at one x": (
+        "structures: {twin_box_25: {diaphragm_x: [0.0, 0.0, 10.0, 15.0, 20.0, 25.0]}}",
+        "config key 'structures.twin_box_25.diaphragm_x': [0.0] m: more than one diaphragm at "
+        "the same x",
+    ),
+    "girder lines not ascending": (
+        "structures: {twin_box_25: {girder_lines_y: [2.2, -2.2]}}",
+        "config key 'structures.twin_box_25.girder_lines_y': [2.2, -2.2] m: girder lines must "
+        "ascend",
+    ),
     "joints without a gap": (
         "structures: {viaduct_3x25: {joint_gap: 0.0}}",
         "config key 'structures.viaduct_3x25.joint_gap': 0.0 m: 3 girders in sequence need a "

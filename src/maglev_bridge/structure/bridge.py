@@ -172,7 +172,8 @@ def geometry_problems(
     F-rail) that does not fit, found before any mesh is built; the key is relative to the
     entry, or ``track.<key>``. Refused: a span off the girder mesh, joints without a gap, a
     diaphragm off its span or its girder nodes or missing on a bearing (ref §3.2: six at 5 m
-    on 25 m), transverse members with one girder line, a bearing off its span or its nodes,
+    on 25 m) or twice at one x, girder lines not ascending, transverse members with one girder
+    line, a bearing off its span or its nodes,
     an output point off the structure, and for the F-rail a span with no rail bed on it (the
     rail would leave that girder), rail beds off the girder or F-rail nodes, or two bed
     spacings or more bare at a girder end."""
@@ -191,7 +192,13 @@ def geometry_problems(
             )
         )
     xd = sorted(structure.get("diaphragm_x", []))
-    n_lines = len(structure["girder_lines_y"])
+    ys = structure["girder_lines_y"]
+    n_lines = len(ys)
+    if any(b - a < 0.1 for a, b in zip(ys[:-1], ys[1:], strict=True)):
+        out.append(("girder_lines_y", f"{ys} m: girder lines must ascend, at least 0.1 m apart"))
+    twice = sorted({x for x in xd if xd.count(x) > 1})
+    if twice:
+        out.append(("diaphragm_x", f"{twice} m: more than one diaphragm at the same x"))
     if xd and n_lines < 2:
         out.append(
             (
