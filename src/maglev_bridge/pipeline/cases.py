@@ -170,19 +170,23 @@ def variant_sections(
     }
 
 
-def modal_sections(config: dict[str, Any], variants: dict[str, dict], name: str) -> dict:
-    """What the modal basis of a variant reads (``structure.bridge.build``): its model and
-    structure entries, ``bridge`` without the Rayleigh damping and, with the F-rail, ``track``
-    without the fastener dashpots (neither shapes a mode: they enter the coupled run,
-    tests/physics/test_modal.py)."""
-    from ..structure.bridge import with_track
+def variant_model(config: dict[str, Any], variants: dict[str, dict], name: str) -> dict:
+    """What a variant is built from (``structure.bridge.model_sections``: its model and
+    structure entries, ``bridge`` and, with the F-rail, ``track``), its overrides merged."""
+    from ..structure.bridge import model_sections
 
     sections = variant_sections(config, variants, name)
-    model = config["models"][sections["base"]]
-    out = {"model": model, "structure": config["structures"][model["structure"]]}
-    out["bridge"] = {k: v for k, v in sections["bridge"].items() if k != "damping"}
-    if with_track(model):
-        out["track"] = {k: v for k, v in sections["track"].items() if k != "fastener_damping"}
+    return model_sections(config | sections, sections["base"])
+
+
+def modal_sections(config: dict[str, Any], variants: dict[str, dict], name: str) -> dict:
+    """What the modal basis of a variant reads: ``variant_model`` without the Rayleigh damping
+    and the fastener dashpots (neither shapes a mode: they enter the coupled run,
+    tests/physics/test_modal.py)."""
+    out = variant_model(config, variants, name)
+    out["bridge"] = {k: v for k, v in out["bridge"].items() if k != "damping"}
+    if "track" in out:
+        out["track"] = {k: v for k, v in out["track"].items() if k != "fastener_damping"}
     return out
 
 
@@ -190,8 +194,7 @@ def structure_length(config: dict[str, Any], variants: dict[str, dict], name: st
     """Length [m] of the structure a variant's train crosses."""
     from ..structure import bridge
 
-    model = config["models"][variants[name]["base"]]
-    return bridge.structure_length(config["structures"][model["structure"]])
+    return bridge.structure_length(variant_model(config, variants, name)["structure"])
 
 
 def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict) -> dict:

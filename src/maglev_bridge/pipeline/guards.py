@@ -14,10 +14,10 @@ from ..analysis.compare import MEASURES
 from ..analysis.identification import set_key
 from ..interaction import timestep
 from ..interaction.stability import coupled_poles
-from ..structure.bridge import geometry_problems, with_track
+from ..structure.bridge import geometry_problems
 from ..vehicle.control import build_controller
 from ..vehicle.train import build_train
-from .cases import case_sections, structure_length, variant_sections
+from .cases import case_sections, structure_length, variant_model, variant_sections
 from .config import SCHEMA, schema_messages
 
 
@@ -45,11 +45,9 @@ def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
     sequence (its magnets would act on the joint gaps)."""
     out = []
     for name in variants:
-        s = variant_sections(config, variants, name)
-        model = config["models"][s["base"]]
-        where = f"structures.{model['structure']}"
-        structure = config["structures"][model["structure"]]
-        track = s["track"] if with_track(model) else None
+        built = variant_model(config, variants, name)
+        where = f"structures.{built['model']['structure']}"
+        structure, track = built["structure"], built.get("track")
         for key, text in geometry_problems(structure, track):
             section, _, rest = key.partition(".")
             key = _where(config, name, section, rest) if section == "track" else f"{where}.{key}"
@@ -60,7 +58,8 @@ def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
             )
         if track is None and len(structure["spans"]) > 1:
             out.append(
-                f"config key 'models.{s['base']}.track': a model without the F-rail on "
+                f"config key 'models.{variants[name]['base']}.track': a model without the "
+                f"F-rail on "
                 f"{where} (girders in sequence) would load the joint gaps; use track: f_rail"
             )
     return list(dict.fromkeys(out))
