@@ -10,7 +10,6 @@ from maglev_bridge.analysis import signals
 from maglev_bridge.interaction.coupling import SimulationError
 from maglev_bridge.interaction.runner import run_case, run_sections
 from maglev_bridge.structure.bridge import build_mesh, model_basis, model_sections
-from maglev_bridge.structure.modes import extract
 from maglev_bridge.structure.static import uniform_line_load
 
 
@@ -31,10 +30,10 @@ def with_simulation(sections, **overrides):
 @pytest.mark.parametrize("model", ["A", "B"])
 def test_crawl_speed_gives_the_static_deflection(config, bases, sections, vehicle, model):
     """At 2 m/s the 48 m train covering the span is a uniform load 4 f0 / pitch; the coupled
-    mid-span deflections equal the static FE ones. Measured: girder +0.05-0.08 % (a trace of
-    dynamics at 2 m/s), rail +0.5 % (its local bending also truncates at 150 Hz). The quasi-
-    static run takes dt = 2 ms, which the period-error guard (written for the dynamics) would
-    refuse, so the guard is opened for it."""
+    mid-span deflections equal the static FE ones. Measured with the static correction: girder
+    -0.005 to -0.009 %, rail -0.06 % (a trace of dynamics at 2 m/s). The quasi-static run takes
+    dt = 2 ms, which the period-error guard (written for the dynamics) would refuse, so the
+    guard is opened for it."""
     train, _ = vehicle
     guard = sections["simulation"]["dt_guard"] | {"period_error": 1.0}
     crawl = with_simulation(sections, dt=2e-3, free_vibration=0.0, dt_guard=guard)
@@ -42,7 +41,7 @@ def test_crawl_speed_gives_the_static_deflection(config, bases, sections, vehicl
     static = uniform_load_deflection(config, model, 4 * train.static_force / train.module_pitch)
     assert r["bridge_disp"].max() == pytest.approx(static["girder"], rel=3e-3)
     if model == "A":
-        assert r["rail_disp"].max() == pytest.approx(static["rail"], rel=1e-2)
+        assert r["rail_disp"].max() == pytest.approx(static["rail"], rel=3e-3)
 
 
 def test_iteration_limit_stops_the_run_naming_the_case(bases, sections):
@@ -105,24 +104,88 @@ def test_default_time_step_is_converged(config, bases, sections, reference_runs,
         assert reference_runs[model][key] == pytest.approx(value, rel=0.02), key
 
 
-CUTOFF_A = pytest.mark.xfail(
+REFERENCE_F_MAX = 500.0  # Hz: the reference basis of the cut-off tests
+CUTOFF_ROWS = (
+    "bridge_acc80_max", "rail_acc80_max", "force_std", "force_low_amp", "force_local_amp"
+)  # fmt: skip
+
+
+def cutoff_values(basis, case, sections, truncation, name, metrics_cfg):
+    """The 80 Hz peaks and the force rows' metrics of a run with ``truncation``; the dt guard's
+    period error is opened to 5 % for a 500 Hz basis (its modes above ~300 Hz are not resolved
+    by dt = 1.25e-4 s to 1 %, but they follow the < 100 Hz forces quasi-statically: with and
+    without the static correction the 500 Hz runs agree to 0.1 % on the default set)."""
+    from maglev_bridge.analysis.metrics import run_metrics
+
+    sim = sections["simulation"]
+    if basis["freq"].max() > 300.0:
+        sim = sim | {"dt_guard": sim["dt_guard"] | {"period_error": 0.05}}
+    run_with = sections | {"modal": {"truncation": truncation}, "simulation": sim}
+    run, meta = run_case(basis, case, run_with, name)
+    m = run_metrics(run, meta, metrics_cfg)
+    return {k: m[k] for k in CUTOFF_ROWS if k in m and np.isfinite(m[k])}
+
+
+@pytest.fixture(scope="module")
+def wide_bases(config):
+    """The default models' bases to the reference cut-off."""
+    share = config["modal"]["local_energy_share"]
+    return {m: model_basis(config, m, REFERENCE_F_MAX, share) for m in "AB"}
+
+
+IDENTIFIED_A_CUTOFF = pytest.mark.xfail(
     strict=True,
-    reason="after the line-end fix model A's 80 Hz peaks are not converged in the cut-off to 2 %: "
-    "results/studies/convergence.csv, default rail 0.417 (150 Hz) vs 0.432 m/s^2 (250 Hz), "
-    "+3.5 %; identified bridge 0.130 vs 0.123, -5.3 %; against 500 Hz 4.0 % and 0.5 %, not "
-    "monotonic. A residual-flexibility correction or ~350 Hz (2x cost) would close it.",
+    reason="the identified set's point loads (eq. 7 as printed) on the F-rail excite its modes "
+    "between 150 and 250 Hz dynamically, which no static correction supplies: 150 Hz + static "
+    "against 500 Hz + static, rail 80 Hz +2.9 % (1.208 vs 1.174 m/s^2), force std -3.7 % "
+    "(135.1 vs 140.3 N); bridge 80 Hz +0.1 %. 250 Hz + static is within 0.4 %; with spread loads "
+    "the same set is within 1.0 % at 150 Hz (README 'Modal truncation').",
 )
 
 
-@pytest.mark.parametrize("model", [pytest.param("A", marks=CUTOFF_A), "B"])
-def test_default_mode_cutoff_is_converged(config, sections, reference_runs, model):
-    """Raising the modal cut-off from 150 to 250 Hz moves them by < 2 %."""
-    mesh = build_mesh(config, model)
-    basis = extract(mesh, 250.0, config["modal"]["local_energy_share"])
-    case = config["cases"][f"{model}_100"]
-    wide = peak_80hz(run_case(basis, case, sections, model)[0])
-    for key, value in wide.items():
-        assert reference_runs[model][key] == pytest.approx(value, rel=0.02), key
+@pytest.mark.parametrize(
+    "which, model",
+    [("default", "A"), ("default", "B"), pytest.param("identified", "A", marks=IDENTIFIED_A_CUTOFF),
+     ("identified", "B")],
+)  # fmt: skip
+def test_static_correction_converges_the_cut_off(config, bases, wide_bases, which, model):
+    """A 150 Hz basis with the static correction (residual flexibility of the modes left out)
+    is within 1 % of the 500 Hz basis with it, on the 80 Hz peaks and on the force metrics the
+    force rows read (std, the 1.7 Hz and 55-75 Hz peak amplitudes). The reference keeps the
+    correction because a point load on the Timoshenko girder (identified B) has a local shear
+    deflection that moves with it, which modes to 500 Hz alone miss: without the correction the
+    500 Hz run is 4.5 % lower there (0.0282 vs 0.0295 m/s^2), with it 150, 250 and 500 Hz agree
+    to 0.1 %."""
+    sections, case = identified_case(config, model) if which == "identified" else (
+        run_sections(config), {"model": model, "speed_kmh": 100.0})  # fmt: skip
+    metrics_cfg = config["metrics"]
+    ours = cutoff_values(bases[model], case, sections, "static", "150 Hz static", metrics_cfg)
+    ref = cutoff_values(wide_bases[model], case, sections, "static", "500 Hz static", metrics_cfg)
+    for key, value in ref.items():
+        assert ours[key] == pytest.approx(value, rel=0.01), key
+
+
+@pytest.mark.parametrize("model", ["A", "B"])
+def test_reference_basis_needs_no_correction_for_spread_loads(config, wide_bases, model):
+    """With the default (spread) loads the 500 Hz reference is converged on its own: with and
+    without the static correction it agrees within the same 1 % on every row above (measured:
+    80 Hz peaks 0.1 %, the small 55-75 Hz force peak of model B 0.5 %)."""
+    case, sections = {"model": model, "speed_kmh": 100.0}, run_sections(config)
+    metrics_cfg = config["metrics"]
+    with_it = cutoff_values(wide_bases[model], case, sections, "static", "static", metrics_cfg)
+    without = cutoff_values(wide_bases[model], case, sections, "none", "none", metrics_cfg)
+    for key, value in with_it.items():
+        assert without[key] == pytest.approx(value, rel=0.01), key
+
+
+def test_without_the_correction_the_cut_off_is_not_converged(config, bases, wide_bases):
+    """The test above can fail: without the correction the default rail 80 Hz peak at 150 Hz is
+    4 % below the 500 Hz one (measured 0.417 vs 0.435 m/s^2)."""
+    case = {"model": "A", "speed_kmh": 100.0}
+    sections = run_sections(config)
+    ours = cutoff_values(bases["A"], case, sections, "none", "150", config["metrics"])
+    ref = cutoff_values(wide_bases["A"], case, sections, "none", "500", config["metrics"])
+    assert ours["rail_acc80_max"] / ref["rail_acc80_max"] - 1 == pytest.approx(-0.040, abs=0.005)
 
 
 def identified_case(config, model):
@@ -161,18 +224,6 @@ def test_identified_set_time_step_is_converged(config, bases, identified_referen
     halved = peak_80hz(run_case(bases[model], case, fine, "half dt")[0])
     for key, value in identified_reference[model].items():
         assert value == pytest.approx(halved[key], rel=0.02), key
-
-
-@pytest.mark.parametrize("model", [pytest.param("A", marks=CUTOFF_A), "B"])
-def test_identified_set_mode_cutoff_is_converged(config, identified_reference, model):
-    """... and raising the cut-off to 250 Hz by < 2 %."""
-    from maglev_bridge.interaction.runner import run_case
-
-    sections, case = identified_case(config, model)
-    wide = model_basis(config | sections, model, 250.0, config["modal"]["local_energy_share"])
-    wider = peak_80hz(run_case(wide, case, sections, "250 Hz")[0])
-    for key, value in identified_reference[model].items():
-        assert value == pytest.approx(wider[key], rel=0.02), key
 
 
 @pytest.mark.parametrize("model", ["A", "B"])

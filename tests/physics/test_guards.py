@@ -53,6 +53,10 @@ def base():
 
 
 BAD = {
+    "unknown truncation": (
+        "modal: {truncation: dynamic}",
+        "config key 'modal.truncation': 'dynamic' is not one of ['none', 'static']",
+    ),
     "coarse dt": ("simulation: {dt: 0.002}", "config key 'simulation.dt': 0.002 s is above"),
     "dt above the mode rule": (
         "simulation: {dt: 5.0e-4}",

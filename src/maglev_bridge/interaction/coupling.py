@@ -52,6 +52,7 @@ def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[st
     inv_q = np.ascontiguousarray(bridge.inverse)
     return Model(
         table=np.ascontiguousarray(track.table),
+        residual_table=np.ascontiguousarray(track.residual_table),
         dt=dt,
         beta=beta,
         gamma=gamma,
@@ -196,10 +197,33 @@ def simulate(
                     t_all[-1],
                     nose_all[n1 - 1],
                 )
-    lines = {}
-    for key, shape in track.outputs.items():  # downward positive
-        lines[f"{key}_disp"], lines[f"{key}_acc"] = -(shape @ h.q), -(shape @ h.qdd)
-    return h._replace(**lines)
+    return h._replace(**output_histories(track, h, train.point_x(0.0), model.dt * model.stride))
+
+
+def output_histories(track: ModalTrack, h: History, offsets: np.ndarray, spacing: float) -> dict:
+    """``{name}_disp`` / ``{name}_acc`` at the output points, downward positive: the kept modes'
+    part, plus with the static correction the residual displacement sum_j R(out, x_j) f_j of the
+    modes left out (``structure.residual``, at the exact magnet centres) and its second central
+    difference in time (the mode-acceleration method: the left-out modes follow the forces
+    quasi-statically). ``offsets``: the force points from the nose [m]; ``spacing``: the time
+    between stored steps [s]."""
+    out = {}
+    positions = h.x_nose[:, None] + offsets[None, :]
+    for key, shape in track.outputs.items():
+        disp, acc = -(shape @ h.q), -(shape @ h.qdd)
+        if key in track.residual_outputs:
+            static = np.einsum("tj,jt->t", track.residual_output(key, positions), h.force)
+            disp, acc = disp + static, acc + second_difference(static, spacing)
+        out[f"{key}_disp"], out[f"{key}_acc"] = disp, acc
+    return out
+
+
+def second_difference(u: np.ndarray, spacing: float) -> np.ndarray:
+    """d^2u/dt^2 by central differences, zero at the first and last sample (the record starts
+    and ends with the train off the structure, where a residual displacement is zero)."""
+    out = np.zeros_like(u)
+    out[1:-1] = (u[2:] - 2 * u[1:-1] + u[:-2]) / spacing**2
+    return out
 
 
 def warm_up(train: Train, ctrl: Controller, sim: dict[str, Any]) -> History:

@@ -2,7 +2,8 @@
 assembled (the ``simulate`` stage, the sample batches of identification and UQ, the tests).
 
 ``sections`` holds ``bridge``, ``track``, ``train``, ``electromagnet``, ``controller``,
-``simulation`` and, for a case with ``irregularity_seed``, ``irregularity``. The run is refused
+``simulation``, ``modal`` (its ``truncation`` only) and, for a case with ``irregularity_seed``,
+``irregularity``. The run is refused
 (``SimulationError``) when the linearised coupled system with the train frozen on the
 structure's centre is unstable, before any step is taken.
 """
@@ -30,8 +31,14 @@ SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulati
 
 
 def run_sections(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
-    """The config sections a coupled run reads (``irregularity`` only for a seeded case)."""
-    return {k: config[k] for k in SECTIONS if k in config}
+    """The config sections a coupled run reads (``irregularity`` only for a seeded case; of
+    ``modal`` only ``truncation``: the basis is made)."""
+    return {k: config[k] for k in SECTIONS if k in config} | modal_section(config)
+
+
+def modal_section(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """``{"modal": {"truncation": ...}}``: what a coupled run reads of ``modal``."""
+    return {"modal": {"truncation": config["modal"]["truncation"]}}
 
 
 def case_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray:
@@ -118,6 +125,8 @@ def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -
         "module_offsets": train.module_offsets,
         "irregularity_seed": case.get("irregularity_seed"),
         "load_model": em["load_model"],
+        "truncation": sections["modal"]["truncation"],
+        "residual_shapes": int(track.residual_table.shape[1]),
         "config": {
             "train": sections["train"],
             "electromagnet": em,
@@ -157,6 +166,7 @@ def run_case(
     track = modal_track(
         basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"],
         load_model=em["load_model"], fastener_damping=fastener,
+        truncation=sections["modal"]["truncation"],
     )  # fmt: skip
     size = _guard(name, case, sim, basis["freq"][modes], sections, train, track.length)
     stability = _stability(train, ctrl, track)

@@ -55,6 +55,7 @@ class Model(NamedTuple):
     """Everything the loop needs that does not change from step to step (SI)."""
 
     table: np.ndarray  # (n_rows, n_q) shapes the magnets see (``shapes.shape_table``)
+    residual_table: np.ndarray  # (n_rows, r) residual shapes (``structure.residual``), r >= 0
     dt: float
     beta: float
     gamma: float

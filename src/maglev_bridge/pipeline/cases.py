@@ -206,6 +206,7 @@ def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict)
     if not with_track(config["models"][sections.pop("base")]):
         del sections["track"]  # a model without F-rail reads no track section
     sections["simulation"] = config["simulation"]
+    sections["modal"] = {"truncation": config["modal"]["truncation"]}
     if case.get("irregularity_seed") is not None:
         sections["irregularity"] = config["irregularity"]
     return sections

@@ -24,6 +24,7 @@ import scipy.sparse.linalg as sla
 from .assembly import Mesh, assemble, expand, free_dofs, reduce
 from .classify import classify
 from .elements import RY, UZ
+from .residual import static_flexibility
 
 DEGENERATE = 1e-9  # relative gap below which modes form a degenerate group (measured: 4e-16)
 START_SEED = 2019  # seed of the fixed ARPACK start vector
@@ -149,7 +150,11 @@ def extract(
     which projects discrete fastener dampers into the modes (``track.fastener_damping_matrix``);
     ``output_line``, ``output_x``: the structure's output point (``description.Structure``;
     default: the centre of girder line 0);
-    ``length``: x of the last girder node, the length a train crosses from x = 0.
+    ``length``: x of the last girder node, the length a train crosses from x = 0;
+    ``flex_loaded``, ``flex_girder`` and (with a rail) ``flex_rail``: the static flexibility
+    from the loaded line 0 (the rail, or the girder without one) to itself and to the output
+    point's girder and rail lines (``residual.static_flexibility``), for the static correction
+    of a truncated basis.
     """
     freq, phi, M = canonical_modes(mesh, f_max)
     girders = mesh.lines("girder")
@@ -166,6 +171,12 @@ def extract(
         "length": np.array(float(mesh.nodes[girders[0], 0].max())),
     }
     out |= line_shapes(mesh, phi, "girder") | line_shapes(mesh, phi, "rail")
+    rails = mesh.lines("rail")
+    k = int(output[0])
+    rows = {"loaded": (rails or girders)[0], "girder": girders[k]}
+    if rails:
+        rows["rail"] = rails[k]
+    out |= static_flexibility(mesh, rows["loaded"], rows)
     return (
         out
         | classify(mesh, phi, M, out, local_share)

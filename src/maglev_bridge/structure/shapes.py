@@ -67,6 +67,32 @@ def line_integral(
 LOAD_MODELS = ("point", "spread")
 
 
+def magnet_shape(
+    basis: dict[str, np.ndarray],
+    line: str,
+    track: int,
+    x: np.ndarray,
+    modes: np.ndarray,
+    length: float,
+    load_model: str = "spread",
+) -> np.ndarray:
+    """The mode shapes (len(x), n_mode) a magnet of ``length`` centred at each x sees.
+
+    ``spread``: the force is uniform over the magnet and the gap is the magnet's mean,
+    phi_bar(x) = (1/l) int_{x-l/2}^{x+l/2} phi dx, integrated exactly over the part of the
+    magnet that overlaps the line (``line_integral``), so a magnet half off a free end carries
+    half its overlap, continuously. ``point`` (eq. 7 as printed): phi(x) at the magnet centre."""
+    if load_model not in LOAD_MODELS:
+        raise ValueError(f"load_model must be one of {LOAD_MODELS}, got {load_model!r}")
+    x = np.asarray(x, float)
+    if load_model == "point":
+        return line_shape(basis, line, track, x, modes)
+    return (
+        line_integral(basis, line, track, x + length / 2, modes)
+        - line_integral(basis, line, track, x - length / 2, modes)
+    ) / length
+
+
 def shape_table(
     basis: dict[str, np.ndarray],
     line: str,
@@ -76,27 +102,22 @@ def shape_table(
     step: float,
     load_model: str = "spread",
 ) -> tuple[float, float, np.ndarray]:
-    """The mode shapes a magnet of ``length`` centred at x sees, tabulated every ``step`` for
-    linear interpolation; returns (x_first, step, table (n_rows, n_mode)).
-
-    ``spread``: the force is uniform over the magnet and the gap is the magnet's mean,
-    phi_bar(x) = (1/l) int_{x-l/2}^{x+l/2} phi dx, integrated exactly over the part of the
-    magnet that overlaps the line (``line_integral``), so a magnet half off a free end carries
-    half its overlap, continuously. ``point`` (eq. 7 as printed): phi(x) at the magnet centre.
-    The table spans every centre at which the magnet touches the line, plus one zero row at
-    each end, so positions beyond it read zero (rigid guideway). The same table gives the gap
-    and the generalised load, so the coupling is reciprocal."""
+    """``magnet_shape`` tabulated every ``step`` for linear interpolation; returns (x_first,
+    step, table (n_rows, n_mode)). The table spans every centre at which the magnet touches
+    the line, plus one zero row at each end, so positions beyond it read zero (rigid
+    guideway). The same table gives the gap and the generalised load, so the coupling is
+    reciprocal."""
     if load_model not in LOAD_MODELS:
         raise ValueError(f"load_model must be one of {LOAD_MODELS}, got {load_model!r}")
     xn = basis[f"x_{line}"]
     reach = length / 2 if load_model == "spread" else 0.0
     n = int(np.ceil((xn[-1] - xn[0] + 2 * reach) / step - 1e-9))
     x = xn[0] - reach + step * np.arange(-1, n + 2)
-    if load_model == "spread":
-        table = (
-            line_integral(basis, line, track, x + length / 2, modes)
-            - line_integral(basis, line, track, x - length / 2, modes)
-        ) / length
-    else:
-        table = line_shape(basis, line, track, x, modes)
-    return float(x[0]), step, table
+    return float(x[0]), step, magnet_shape(basis, line, track, x, modes, length, load_model)
+
+
+def nodal_line(line: str, x: np.ndarray, shapes: np.ndarray) -> dict[str, np.ndarray]:
+    """A one-line basis of nodal ``shapes`` (2 len(x), n): uz of every node, then ry (the
+    order of ``residual.line_dofs``), for the functions above (track 0, modes ``arange(n)``)."""
+    n = len(x)
+    return {f"x_{line}": x, f"phi_{line}_uz": shapes[None, :n], f"phi_{line}_ry": shapes[None, n:]}

@@ -14,7 +14,8 @@ from typing import Any
 import numpy as np
 from numba import njit
 
-from .shapes import line_shape, loaded_line, shape_table
+from . import residual as res
+from .shapes import line_shape, loaded_line, magnet_shape, nodal_line, shape_table
 
 
 def rayleigh_damping(omega: np.ndarray, zeta: float, f_pair: tuple[float, float]) -> np.ndarray:
@@ -38,6 +39,28 @@ class ModalTrack:
     outputs: dict[str, np.ndarray]  # name -> (n_modes,) shape at an output point
     modes: np.ndarray  # indices into the modal basis
     length: float  # of the structure the train crosses, from x = 0 [m]
+    residual_table: np.ndarray | None = None  # (n_rows, r) residual shapes (``residual``)
+    residual_outputs: dict[str, dict[str, np.ndarray]] | None = None  # name -> output row of R
+    magnet: tuple[str, float, str] = ("rail", 0.0, "spread")  # loaded line, length, load model
+
+    def __post_init__(self) -> None:
+        if self.residual_table is None:
+            object.__setattr__(self, "residual_table", np.zeros((len(self.table), 0)))
+        if self.residual_outputs is None:
+            object.__setattr__(self, "residual_outputs", {})
+
+    def residual_output(self, name: str, x: np.ndarray) -> np.ndarray:
+        """R(output ``name``, magnet at x) [m/N], at the exact magnet centres x (any shape):
+        the static displacement of the output point per unit magnet force that the kept modes
+        leave out (``residual``)."""
+        line, length, load_model = self.magnet
+        row = self.residual_outputs[name]
+        x = np.asarray(x, float)
+        xn, reach = row[f"x_{line}"], length / 2 if load_model == "spread" else 0.0
+        on = (x > xn[0] - reach) & (x < xn[-1] + reach)  # the magnet touches the line
+        out = np.zeros(x.shape)
+        out[on] = magnet_shape(row, line, 0, x[on], np.array([0]), length, load_model)[:, 0]
+        return out
 
     @property
     def proportional(self) -> bool:
@@ -83,6 +106,34 @@ def fastener_damping_matrix(
     return c * delta.T @ delta
 
 
+def residual_part(
+    basis: dict[str, np.ndarray],
+    modes: np.ndarray,
+    magnet_length: float,
+    step: float,
+    load_model: str,
+) -> tuple[np.ndarray, dict[str, dict[str, np.ndarray]]]:
+    """The static correction of the modes left out (``residual``): the residual shapes the
+    magnets see, on the rows of ``shape_table``, and per output point the row of R to the
+    loaded line as a one-column nodal line (``ModalTrack.residual_output``)."""
+    line = loaded_line(basis)
+    xn = basis[f"x_{line}"]
+
+    def table_of(V: np.ndarray) -> np.ndarray:
+        nodal, cols = nodal_line(line, xn, V), np.arange(V.shape[1])
+        return shape_table(nodal, line, 0, cols, magnet_length, step, load_model)[2]
+
+    B, _ = res.residual_shapes(res.residual(basis, "loaded", line, modes), table_of)
+    at = np.array([float(basis["output_x"])])
+    outputs = {}
+    for name in ("girder", "rail") if line == "rail" else ("girder",):
+        R_rows = res.residual(basis, name, line, modes)  # (2 n_out_line, 2 n_load)
+        all_dofs = np.arange(R_rows.shape[1])
+        row = line_shape(nodal_line(name, basis[f"x_{name}"], R_rows), name, 0, at, all_dofs)[0]
+        outputs["bridge" if name == "girder" else "rail"] = nodal_line(line, xn, row[:, None])
+    return np.ascontiguousarray(B), outputs
+
+
 def modal_track(
     basis: dict[str, np.ndarray],
     modes: np.ndarray,
@@ -91,10 +142,15 @@ def modal_track(
     step: float,
     load_model: str = "spread",
     fastener_damping: float = 0.0,
+    truncation: str = "none",
 ) -> ModalTrack:
     """Assemble the modal track-bridge for the coupling from a modal basis (track 0 loaded),
     its outputs at the basis' output point (``output_line``, ``output_x``; the F-rail above
-    it when there is one); ``fastener_damping`` [N s/m per fastener] adds rail-pad dashpots."""
+    it when there is one); ``fastener_damping`` [N s/m per fastener] adds rail-pad dashpots;
+    ``truncation`` ``static`` adds the residual flexibility of the modes left out
+    (``residual``), ``none`` does not."""
+    if truncation not in res.TRUNCATIONS:
+        raise ValueError(f"modal.truncation must be one of {res.TRUNCATIONS}, got {truncation!r}")
     line = loaded_line(basis)
     omega = 2 * np.pi * basis["freq"][modes]
     x_first, step, table = shape_table(basis, line, 0, modes, magnet_length, step, load_model)
@@ -106,6 +162,11 @@ def modal_track(
     C = np.diag(2 * zeta * omega)
     if fastener_damping:
         C = C + fastener_damping_matrix(basis, modes, fastener_damping)
+    residual_table, residual_outputs = None, None
+    if truncation == "static":
+        residual_table, residual_outputs = residual_part(
+            basis, modes, magnet_length, step, load_model
+        )
     return ModalTrack(
         omega=omega,
         zeta=zeta,
@@ -116,4 +177,7 @@ def modal_track(
         outputs=outputs,
         modes=modes,
         length=float(basis["length"]),
+        residual_table=residual_table,
+        residual_outputs=residual_outputs,
+        magnet=(line, magnet_length, load_model),
     )
