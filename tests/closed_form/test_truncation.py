@@ -139,8 +139,11 @@ def test_moving_force_static_correction_against_direct_fe():
             return -track.shapes_at(np.array([speed * t]))[0] * FORCE
 
         t, q, _, qdd = integrate(scheme, load, np.zeros(3), np.zeros(3), n_steps)
-        h = History(t, speed * t, q, qdd, np.full((1, len(t)), FORCE), *[np.zeros(0)] * 9)
-        out[truncation] = output_histories(track, h, np.zeros(1), dt)
+        h = History(t, speed * t, q, qdd, np.full((1, len(t)), FORCE), *[np.zeros(0)] * 9,
+                    residual_disp=np.zeros((0, len(t))))  # fmt: skip
+        if truncation == "static":  # what the kernel accumulates: R(out, x(t)) F
+            h = h._replace(residual_disp=track.residual_output("bridge", speed * t)[None] * FORCE)
+        out[truncation] = output_histories(track, h, dt, 1)
     peak = exact_disp.max()
     err = {k: np.abs(v["bridge_disp"] - exact_disp).max() / peak for k, v in out.items()}
     assert err["static"] < 1e-4 < 1e-3 < err["none"]

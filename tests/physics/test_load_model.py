@@ -124,21 +124,44 @@ def test_point_table_is_the_shape_at_the_centre(rail_track, config):
 
 @pytest.mark.parametrize("step", [0.01, 0.25])
 def test_table_lookup_at_and_beyond_its_ends(step):
-    """Row and weight are floor and fraction of (x - x_first) / step inside the table; below
-    it row 0 with weight 0, at its last row and beyond it row n - 2 with weight 1 (both read
-    the zero end rows), and x exactly on a row reads that row with weight 0."""
+    """Row and weight are floor and fraction of (x - x_first) / step between rows 1 and n - 2
+    (the ends of the magnet's reach); before row 1 the zero row 0 with weight 0, beyond row
+    n - 2 the zero row n - 1 (row n - 2, weight 1), with no ramp into either; x exactly on a row
+    reads that row with weight 0, on row n - 2 too."""
     x_first, n = -1.0, 41
-    last = x_first + (n - 1) * step
-    below = [x_first - 5.0, x_first - 1e-9]
-    x = np.array([*below, x_first, x_first + 0.3 * step, x_first + 7 * step, last - 0.5 * step])
-    x = np.append(x, [last, last + 1e-9, last + 9.0])
+    first, last = x_first + step, x_first + (n - 2) * step  # rows 1 and n - 2
+    below = [x_first - 5.0, x_first - 1e-9, x_first, x_first + 0.3 * step, first - 1e-9]
+    inner = [first, first + 0.3 * step, x_first + 7 * step, last - 0.5 * step, last]
+    beyond = [last + 1e-9, last + 0.5 * step, x_first + (n - 1) * step, last + 9.0]
+    x = np.array([*below, *inner, *beyond])
     k, w = table_lookup(x, x_first, step, n)
-    pos = (x - x_first) / step
-    inside = (pos >= 0) & (pos < n - 1)
-    assert np.array_equal(k[inside], np.floor(pos[inside]).astype(int))
-    assert np.array_equal(w[inside], pos[inside] - np.floor(pos[inside]))
-    assert list(k[~inside]) == [0, 0, n - 2, n - 2, n - 2] and list(w[~inside]) == [0, 0, 1, 1, 1]
-    assert k[2] == 0 and w[2] == 0.0 and k[4] == 7
+    nb, ni = len(below), len(inner)
+    assert list(k[:nb]) == [0] * nb and list(w[:nb]) == [0.0] * nb
+    pos = (x[nb : nb + ni] - x_first) / step
+    rows = np.minimum(np.floor(pos).astype(int), n - 2)
+    assert np.array_equal(k[nb : nb + ni], rows)
+    assert np.allclose(w[nb : nb + ni], pos - rows, rtol=0, atol=1e-9)
+    assert k[nb] == 1 and w[nb] == pytest.approx(0.0, abs=1e-9)
+    assert k[nb + 2] == 7 and k[nb + ni - 1] == n - 2
+    assert w[nb + ni - 1] == pytest.approx(0.0, abs=1e-9)
+    assert list(k[nb + ni :]) == [n - 2] * len(beyond) and list(w[nb + ni :]) == [1.0] * len(beyond)
+
+
+def test_point_load_enters_a_free_end_as_a_step():
+    """Eq. (7) as printed on a free-ended line: the table reads zero up to the line's start and
+    the shape at the start from there on, whatever the table step; the rows fall on both line
+    ends (the step shrinks to fit)."""
+    x = np.linspace(0.6, 24.6, 161)  # a free rail 0.6-24.6 m
+    shape = np.cos(np.pi * (x - 0.6) / 24.0)[:, None]  # non-zero at both free ends
+    basis = {"x_rail": x, "phi_rail_uz": shape[None], "phi_rail_ry": 0 * shape[None]}
+    for step in (0.007, 0.01, 0.03):
+        x_first, used, table = shape_table(basis, "rail", 0, np.array([0]), 0.8, step, "point")
+        assert used <= step and x_first + used == pytest.approx(0.6, abs=1e-12)
+        assert x_first + (len(table) - 2) * used == pytest.approx(24.6, abs=1e-9)
+        at = np.array([0.6 - 1e-6, 0.6 + 1e-9, 24.6 - 1e-9, 24.6 + 1e-6])  # either side of the ends
+        k, w = table_lookup(at, x_first, used, len(table))
+        value = table[k, 0] * (1 - w) + table[k + 1, 0] * w
+        assert value == pytest.approx([0.0, 1.0, -1.0, 0.0], abs=1e-9)
 
 
 def test_unknown_load_model_is_refused(rail_track):

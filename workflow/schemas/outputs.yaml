@@ -182,8 +182,8 @@ files:
   results/studies/viaduct.csv: [case, model, speed_kmh, n_spans, span_m, rail_ends, bridge_defl_max,
     static_defl, daf, bridge_acc20_max, bridge_acc80_max, rail_acc20_max, rail_acc80_max,
     rail_local_defl_max, force_std, gap_std, force_local_amp, bridge_acc_local_amp]
-  results/studies/convergence.csv: [set, model, dt, f_max, n_modes, bridge_acc80_max,
-    rail_acc80_max, bridge_defl_max]
+  results/studies/convergence.csv: [set, model, study, dt, f_max, truncation, shape_step, n_modes,
+    bridge_acc80_max, rail_acc80_max, bridge_defl_max, force_std, force_low_amp, force_local_amp]
   results/paper/comparison.csv: [id, quantity, where, unit, paper, reproduced, rel_error, tolerance,
     status, identified, rel_error_identified, status_identified]
   results/uq/bands.csv: [id, p05, p50, p95, paper, inside, holds_share, n_runs]

@@ -117,6 +117,7 @@ def empty_history(t: np.ndarray, nose: np.ndarray, n_q: int, train: Train, ctrl:
         bridge_acc=np.zeros(0),
         rail_disp=np.zeros(0),
         rail_acc=np.zeros(0),
+        residual_disp=np.zeros((0, 0)),
     )
     h.force[:, 0], h.gap[:, 0], h.current[:, 0] = train.static_force, ctrl.c0, ctrl.i0
     return h
@@ -174,12 +175,22 @@ def simulate(
             if irregularity is None
             else np.interp(positions, *irregularity)
         )
-        return Chunk(rows, weights, active, irr)
+        residual = np.stack(
+            [track.residual_output(key, positions) for key in track.residual_outputs], axis=-1
+        ) if track.residual_outputs else np.zeros((1, train.n_points, 0))  # fmt: skip
+        return Chunk(rows, weights, active, irr, residual)
 
     n_out = n_steps // model.stride + 1
     t, nose = t_all[:: model.stride][:n_out], nose_all[:: model.stride][:n_out]
     state = rest_state(len(track.omega), train, ctrl)
     h = empty_history(t, nose, len(track.omega), train, ctrl)
+    n_res = len(track.residual_outputs)
+    h = h._replace(residual_disp=np.zeros((n_res, n_steps + 1)))
+    if n_res:  # step 0: at rest, the rated forces
+        at_rest = [
+            track.residual_output(k, offsets[0] + nose_all[0]) for k in track.residual_outputs
+        ]
+        h.residual_disp[:, 0] = np.array(at_rest) @ h.force[:, 0]
     chunk = max(1, n_steps // 40)
     progress = _progress_bar(n_steps, name)
     with progress as bar:
@@ -197,25 +208,25 @@ def simulate(
                     t_all[-1],
                     nose_all[n1 - 1],
                 )
-    return h._replace(**output_histories(track, h, train.point_x(0.0), model.dt * model.stride))
+    return h._replace(**output_histories(track, h, model.dt, model.stride))
 
 
-def output_histories(track: ModalTrack, h: History, offsets: np.ndarray, spacing: float) -> dict:
+def output_histories(track: ModalTrack, h: History, dt: float, stride: int) -> dict:
     """``{name}_disp`` / ``{name}_acc`` at the output points, downward positive: the kept modes'
     part, plus with the static correction the residual displacement sum_j R(out, x_j) f_j of the
-    modes left out (``structure.residual``, at the exact magnet centres) and its second central
-    difference in time (the mode-acceleration method: the left-out modes follow the forces
-    quasi-statically). ``offsets``: the force points from the nose [m]; ``spacing``: the time
-    between stored steps [s]."""
+    modes left out (``h.residual_disp``, every step, from the exact magnet centres) and its
+    second central difference in time (the mode-acceleration method: the left-out modes follow
+    the forces quasi-statically), both at the stored steps; ``residual_disp`` is emptied."""
     out = {}
-    positions = h.x_nose[:, None] + offsets[None, :]
     for key, shape in track.outputs.items():
         disp, acc = -(shape @ h.q), -(shape @ h.qdd)
         if key in track.residual_outputs:
-            static = np.einsum("tj,jt->t", track.residual_output(key, positions), h.force)
-            disp, acc = disp + static, acc + second_difference(static, spacing)
+            static = h.residual_disp[list(track.residual_outputs).index(key)]
+            n = len(disp)
+            disp = disp + static[::stride][:n]
+            acc = acc + second_difference(static, dt)[::stride][:n]
         out[f"{key}_disp"], out[f"{key}_acc"] = disp, acc
-    return out
+    return out | {"residual_disp": np.zeros((0, 0))}
 
 
 def second_difference(u: np.ndarray, spacing: float) -> np.ndarray:

@@ -242,6 +242,7 @@ def advance(n0, n1, chunk, model, s, h):
     Returns (status, step, max |df|): ``OK``, ``NO_CONVERGENCE`` or ``GAP_OUT_OF_RANGE``."""
     q, qd, qdd, u, ud, udd, force, force_prev, gap, acc, observer, integral = s
     active, rows, weights, profile = chunk.active, chunk.rows, chunk.weights, chunk.profile
+    residual, residual_disp = chunk.residual, h.residual_disp
     n_pts, n_q, n_mod, table, stride = len(force), len(q), len(u), model.table, model.stride
     P, PT, on = np.empty((n_pts, n_q)), np.empty((n_q, n_pts)), np.empty(n_pts, dtype=np.int64)
     rtable = model.residual_table
@@ -281,6 +282,11 @@ def advance(n0, n1, chunk, model, s, h):
             return status, n, err
         load = Pf if proportional else inv_pf
         accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs, guess, load, acc_f, w)
+        for o in range(residual.shape[2]):  # the outputs' static correction, every step
+            value = 0.0
+            for j in range(n_pts):
+                value += residual[r, j, o] * force[j]
+            residual_disp[o, n] = value
         if n % stride == 0:
             store(out, n // stride - first, q, qdd, force, gap, w[CURRENT], udd, it)
     flush(h, out, first, len(out[7]))

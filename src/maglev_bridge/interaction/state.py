@@ -88,6 +88,9 @@ class Chunk(NamedTuple):
     weights: np.ndarray  # (n, n_points) linear weight of the next row
     active: np.ndarray  # (n, n_points) force point on the structure
     profile: np.ndarray  # (n, n_points) guideway irregularity, or (1, n_points) zeros
+    residual: (
+        np.ndarray
+    )  # (n, n_points, n_outputs) R(output, magnet) [m/N] (``structure.residual``)
 
 
 class History(NamedTuple):
@@ -109,10 +112,13 @@ class History(NamedTuple):
     bridge_acc: np.ndarray  # (n_out,) [m/s^2]
     rail_disp: np.ndarray  # (n_out,) mid-span F-rail [m], empty without a rail
     rail_acc: np.ndarray  # (n_out,) [m/s^2]
+    residual_disp: np.ndarray  # (n_outputs, n_steps + 1) static correction at every step [m]
 
     def arrays(self) -> dict[str, np.ndarray]:
-        """The non-empty histories by name (what ``io.save_npz`` writes)."""
-        return {k: v for k, v in zip(self._fields, self, strict=True) if v.size}
+        """The non-empty histories by name (what ``io.save_npz`` writes; ``residual_disp`` is
+        in the outputs' displacements)."""
+        pairs = zip(self._fields, self, strict=True)
+        return {k: v for k, v in pairs if v.size and k != "residual_disp"}
 
     def __getitem__(self, key):  # type: ignore[override]
         """``run["gap"]``: the same access as for a loaded npz (an int indexes the tuple)."""

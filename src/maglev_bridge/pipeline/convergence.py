@@ -1,11 +1,15 @@
-"""Stage of rule `convergence`: the time-step and mode-count study that fixes the default dt.
+"""Stage of rule `convergence`: the time-step, cut-off and table-step study of the paper's runs.
 
-For the default and the identified set and both models, the paper's case is run at dt, 2 dt,
-dt / 2 (modes to ``modal.f_max``) and at dt with modes to ``f_max_check``; each row has the 80 Hz
-low-passed mid-span peaks and the mid-span deflection (``results/studies/convergence.csv``).
-The stage refuses (``TimeStepError``, naming ``simulation.dt``) when the Richardson estimate of
-the error at dt exceeds ``simulation.dt_guard.convergence_error`` (``timestep``); the table is
-written first, so the numbers behind the refusal can be read.
+For the default and the identified set and both models, the paper's case is run with the
+configured cut-off and truncation at dt, 2 dt, dt / 2 and at dt with the shape table's step
+``simulation.shape_step`` halved; and at dt with modes to ``f_max_check`` (500 Hz) with and
+without the static correction, and to the configured cut-off without it. Each row has the 80 Hz
+low-passed mid-span peaks, the mid-span deflection and the force metrics the force rows read
+(``results/studies/convergence.csv``). The 500 Hz runs open the dt guard's period error to 5 %:
+their modes above ~300 Hz are not resolved by dt to 1 %, but follow the < 100 Hz forces
+quasi-statically. The stage refuses (``TimeStepError``, naming ``simulation.dt``) when the
+Richardson estimate of the error at dt exceeds ``simulation.dt_guard.convergence_error``
+(``timestep``); the table is written first, so the numbers behind the refusal can be read.
 """
 
 from __future__ import annotations
@@ -22,7 +26,30 @@ from ..interaction.runner import run_case, run_sections
 from ..structure.bridge import model_basis
 from . import io
 
-COLUMNS = ("bridge_acc80_max", "rail_acc80_max", "bridge_defl_max")
+COLUMNS = (
+    "bridge_acc80_max", "rail_acc80_max", "bridge_defl_max", "force_std", "force_low_amp",
+    "force_local_amp",
+)  # fmt: skip
+WIDE_PERIOD_ERROR = 0.05  # the dt guard's period error for the f_max_check basis (docstring)
+
+
+def trials(cfg: dict[str, Any], f_max_check: float) -> list[dict[str, Any]]:
+    """The runs of one set and model: the study's variable, dt, cut-off, truncation and table
+    step (module docstring)."""
+    sim, modal = cfg["simulation"], cfg["modal"]
+    dt, step, f_max, truncation = sim["dt"], sim["shape_step"], modal["f_max"], modal["truncation"]
+    base = {"dt": dt, "f_max": f_max, "truncation": truncation, "shape_step": step}
+    other = "none" if truncation == "static" else "static"
+    changes = [
+        ("dt", {"dt": 2 * dt}),
+        ("dt", {}),
+        ("dt", {"dt": dt / 2}),
+        ("shape_step", {"shape_step": step / 2}),
+        ("cut-off", {"f_max": f_max_check, "truncation": "static"}),
+        ("cut-off", {"f_max": f_max_check, "truncation": "none"}),
+        ("cut-off", {"truncation": other}),
+    ]
+    return [{"study": study} | base | change for study, change in changes]
 
 
 def convergence_stage(
@@ -34,30 +61,34 @@ def convergence_stage(
         sets["identified"] = ident.apply(config, config["identification"]["identified"], spec)
     rows = []
     for name, cfg in sets.items():
-        dt = cfg["simulation"]["dt"]
         for model, path in modal_npzs.items():
-            basis = io.load_npz(path)[0]
-            wide = model_basis(cfg, model, f_max_check, cfg["modal"]["local_energy_share"])
-            trials = [(2 * dt, basis, cfg["modal"]["f_max"]), (dt, basis, cfg["modal"]["f_max"])]
-            trials += [(dt / 2, basis, cfg["modal"]["f_max"]), (dt, wide, f_max_check)]
-            for step, b, f_max in trials:
-                sections = run_sections(cfg)
-                sections["simulation"] = cfg["simulation"] | {"dt": step}
+            bases = {
+                cfg["modal"]["f_max"]: io.load_npz(path)[0],
+                f_max_check: model_basis(
+                    cfg, model, f_max_check, cfg["modal"]["local_energy_share"]
+                ),
+            }
+            for trial in trials(cfg, f_max_check):
+                b = bases[trial["f_max"]]
+                sim = cfg["simulation"] | {"dt": trial["dt"], "shape_step": trial["shape_step"]}
+                if trial["f_max"] > cfg["modal"]["f_max"]:
+                    guard = sim["dt_guard"] | {"period_error": WIDE_PERIOD_ERROR}
+                    sim = sim | {"dt_guard": guard}
+                sections = run_sections(cfg) | {
+                    "simulation": sim, "modal": {"truncation": trial["truncation"]}
+                }  # fmt: skip
                 case = {"model": model, "speed_kmh": config["identification"]["speed_kmh"]}
-                run, meta = run_case(b, case, sections, f"{name} {model} dt={step:g}")
+                label = f"{name} {model} " + " ".join(f"{k}={v}" for k, v in trial.items())
+                run, meta = run_case(b, case, sections, label)
                 m = metrics.run_metrics(run, meta, cfg["metrics"])
                 rows.append(
-                    {
-                        "set": name,
-                        "model": model,
-                        "dt": step,
-                        "f_max": f_max,
-                        "n_modes": len(b["freq"]),
-                    }
+                    {"set": name, "model": model} | trial | {"n_modes": len(b["freq"])}
                     | {c: m.get(c, float("nan")) for c in COLUMNS}
-                )
+                )  # fmt: skip
     problems = timestep.convergence_messages(
-        rows, COLUMNS[:2], config["simulation"]["dt_guard"]["convergence_error"]
+        [r for r in rows if r["study"] == "dt"],
+        COLUMNS[:2],
+        config["simulation"]["dt_guard"]["convergence_error"],
     )
     if problems:
         refused = Path(csv).with_suffix(".refused.csv")

@@ -102,17 +102,22 @@ def shape_table(
     step: float,
     load_model: str = "spread",
 ) -> tuple[float, float, np.ndarray]:
-    """``magnet_shape`` tabulated every ``step`` for linear interpolation; returns (x_first,
-    step, table (n_rows, n_mode)). The table spans every centre at which the magnet touches
-    the line, plus one zero row at each end, so positions beyond it read zero (rigid
-    guideway). The same table gives the gap and the generalised load, so the coupling is
-    reciprocal."""
+    """``magnet_shape`` tabulated for linear interpolation every ``step`` or the nearest
+    shorter step that puts a row on each end of the magnet's reach (where it first and last
+    touches the line); returns (x_first, step, table (n_rows, n_mode)). One zero row lies
+    beyond each end, so positions beyond read zero (rigid guideway); ``table_lookup`` does not
+    interpolate into it, so a point load reaching a free line end enters as a step at the end,
+    however fine the table (a magnet's spread load is zero there anyway). The same table gives
+    the gap and the generalised load, so the coupling is reciprocal."""
     if load_model not in LOAD_MODELS:
         raise ValueError(f"load_model must be one of {LOAD_MODELS}, got {load_model!r}")
     xn = basis[f"x_{line}"]
     reach = length / 2 if load_model == "spread" else 0.0
-    n = int(np.ceil((xn[-1] - xn[0] + 2 * reach) / step - 1e-9))
+    span = xn[-1] - xn[0] + 2 * reach
+    n = max(1, int(np.ceil(span / step - 1e-9)))
+    step = span / n
     x = xn[0] - reach + step * np.arange(-1, n + 2)
+    x[-2] = xn[-1] + reach  # the reach's end, exactly
     return float(x[0]), step, magnet_shape(basis, line, track, x, modes, length, load_model)
 
 

@@ -82,18 +82,20 @@ class ModalTrack:
 @njit(cache=True)
 def table_lookup(x: np.ndarray, x_first: float, step: float, n_rows: int):
     """(k, w): the row of a table of ``n_rows`` rows from ``x_first`` every ``step`` below each
-    x, and the linear weight of row k + 1. Below the table: row 0, weight 0; at or beyond its
-    last row: row n_rows - 2, weight 1 (the tables end in zero rows, so outside reads zero)."""
+    x, and the linear weight of row k + 1. The first and last rows are the zero rows beyond
+    the line (``shapes.shape_table``): before row 1 the table reads row 0 (weight 0), from
+    beyond row n_rows - 2 the last row (weight 1), with no ramp between, so a load that is
+    non-zero at a line end switches on and off there, not over one table step."""
     k, w = np.empty(len(x), dtype=np.int64), np.empty(len(x))
     for i in range(len(x)):
         pos = (x[i] - x_first) / step
         row = np.int64(np.floor(pos))
-        if row < 0:
+        if row < 1:
             k[i], w[i] = 0, 0.0
-        elif row >= n_rows - 1:
+        elif row >= n_rows - 2 and pos > n_rows - 2:
             k[i], w[i] = n_rows - 2, 1.0
         else:
-            k[i], w[i] = row, pos - row
+            k[i], w[i] = min(row, n_rows - 2), pos - min(row, n_rows - 2)
     return k, w
 
 
