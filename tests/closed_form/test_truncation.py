@@ -92,7 +92,8 @@ def test_kept_modes_plus_residual_are_the_static_solution(load_model):
     assert np.abs(ours_mag - exact_mag).max() < 1.5 * res.RANK_TOLERANCE * exact_mag.max()
     line = np.zeros(len(x))  # the kernel's residual displacement at the magnets (upward)
     on = np.arange(len(x))
-    add_residual(np.ascontiguousarray(Pr), on, len(x), f, np.empty(Pr.shape[1]), line)
+    Pr, PrT = np.ascontiguousarray(Pr), np.ascontiguousarray(Pr.T)
+    add_residual(Pr, PrT, on, len(x), f, np.empty(Pr.shape[1]), np.empty(len(x)), line)
     assert line == pytest.approx(-(Pr @ (Pr.T @ f)), rel=1e-12)
 
 

@@ -10,6 +10,7 @@ IDENT = config.get("identification", {})
 IDENT_CONFIG = {k: v for k, v in config.items()
                 if k in ("bridge", "track", "train", "electromagnet", "controller", "simulation",
                          "metrics")}
+IDENT_CONFIG["modal"] = {"truncation": config["modal"]["truncation"]}  # a run's only modal key
 IDENT_CONFIG["identification"] = {k: v for k, v in IDENT.items() if k != "identified"}
 # the unknowns' order is the design's (and the UQ's) dimension order: a fingerprint ignores key
 # order, so the order is a param of its own

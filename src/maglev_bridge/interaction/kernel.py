@@ -50,19 +50,23 @@ def magnet_shapes(active, rows, weights, r, table, P, PT, on):
 
 
 @njit(cache=True, inline="always")
-def residual_rows(on, n_on, rows, weights, r, table, Pr):
-    """Rows of ``Pr``: the residual shapes (``structure.residual``) at the active points."""
+def residual_rows(on, n_on, rows, weights, r, table, Pr, PrT):
+    """Rows of ``Pr`` (and the first columns of ``PrT``): the residual shapes
+    (``structure.residual``) at the active points of step row ``r``."""
     for i in range(n_on):
         j = on[i]
         k, w = rows[r, j], weights[r, j]
         for c in range(Pr.shape[1]):
-            Pr[j, c] = table[k, c] * (1.0 - w) + table[k + 1, c] * w
+            value = table[k, c] * (1.0 - w) + table[k + 1, c] * w
+            Pr[j, c] = value
+            PrT[c, i] = value
 
 
 @njit(cache=True, inline="always")
-def add_residual(Pr, on, n_on, force, y, line):
+def add_residual(Pr, PrT, on, n_on, force, y, w_on, line):
     """line[j] -= sum_c Pr[j, c] y_c with y = Pr^T f: the quasi-static displacement of the
-    modes left out (residual flexibility, R_mag = Pr Pr^T) under the trial forces."""
+    modes left out (residual flexibility, R_mag = Pr Pr^T) under the trial forces; both sums
+    as updates along memory (vectorised)."""
     if Pr.shape[1] == 0:
         return
     y[:] = 0.0
@@ -72,11 +76,13 @@ def add_residual(Pr, on, n_on, force, y, line):
         for c in range(Pr.shape[1]):
             y[c] += Pr[j, c] * fj
     for i in range(n_on):
-        j = on[i]
-        acc = 0.0
-        for c in range(Pr.shape[1]):
-            acc += Pr[j, c] * y[c]
-        line[j] -= acc
+        w_on[i] = 0.0
+    for c in range(PrT.shape[0]):
+        yc = y[c]
+        for i in range(n_on):
+            w_on[i] += PrT[c, i] * yc
+    for i in range(n_on):
+        line[on[i]] -= w_on[i]
 
 
 @njit(cache=True, inline="always")
@@ -182,7 +188,7 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
     ``s``: the state's gap and gap integral.
     Returns (status, iterations, err)."""
     guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, offsets = bufs
-    (P, PT, on, Pr, y), (s_gap, s_int) = shapes, s
+    (P, PT, on, Pr, PrT, y), (s_gap, s_int) = shapes, s
     bdt2, f0, inv_d, inv_q = law.bdt2, law.f0, lin[0], lin[3]
     proportional, tol, max_iterations = limits
     err = 0.0
@@ -201,7 +207,7 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
                     acc_d += (guess[POINTS_PER_MODULE * mod + p] - f0) * f_to_acc[p, d]
                 acc_f[mod, d] = acc_d
         line_displacement(PT, on, n_on, q_new, w_on, line)
-        add_residual(Pr, on, n_on, guess, y, line)
+        add_residual(Pr, PrT, on, n_on, guess, y, w_on, line)
         err = evaluate(law, offsets, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
         if err < tol:
             return OK, it, err
@@ -246,7 +252,8 @@ def advance(n0, n1, chunk, model, s, h):
     n_pts, n_q, n_mod, table, stride = len(force), len(q), len(u), model.table, model.stride
     P, PT, on = np.empty((n_pts, n_q)), np.empty((n_q, n_pts)), np.empty(n_pts, dtype=np.int64)
     rtable = model.residual_table
-    Pr, y = np.empty((n_pts, rtable.shape[1])), np.empty(rtable.shape[1])
+    Pr, PrT = np.empty((n_pts, rtable.shape[1])), np.empty((rtable.shape[1], n_pts))
+    y = np.empty(rtable.shape[1])
     free_q, free_u = np.empty((FREE_ROWS, n_q)), np.empty((FREE_ROWS, n_mod, N_DOF))
     guess, Pf, w = np.empty(n_pts), np.empty(n_q), np.empty((W_ROWS, n_pts))
     acc_f = np.empty((n_mod, N_DOF))
@@ -258,13 +265,13 @@ def advance(n0, n1, chunk, model, s, h):
     vehicle = (model.damping_v, model.stiffness_v, model.inv_v)
     limits = (proportional, model.tol, model.max_iterations)
     P_obs, Q_obs, force_to_acc = model.P_obs, model.Q_obs, model.force_to_acc
-    shapes, gap_state = (P, PT, on, Pr, y), (gap, integral)  # what the force iteration reads
+    shapes, gap_state = (P, PT, on, Pr, PrT, y), (gap, integral)  # what the force iteration reads
     first = (n0 + stride - 1) // stride  # the first history column of this chunk
     out = row_buffers((n1 - 1) // stride + 1 - first, n_q, n_pts, n_mod)
     for n in range(n0, n1):
         r = n - n0
         n_on = magnet_shapes(active, rows, weights, r, table, P, PT, on)
-        residual_rows(on, n_on, rows, weights, r, rtable, Pr)
+        residual_rows(on, n_on, rows, weights, r, rtable, Pr, PrT)
         free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, free_q, free_u)
         for j in range(n_pts):
             obs[0, j], obs[1, j] = observer_free(

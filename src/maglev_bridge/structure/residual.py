@@ -32,7 +32,9 @@ from .assembly import Mesh, assemble, free_dofs, reduce
 from .elements import RY, UZ
 
 TRUNCATIONS = ("none", "static")
-RANK_TOLERANCE = 1e-3  # residual shapes kept: the magnet flexibility to 0.1 % of its largest
+# residual shapes kept: the magnet flexibility to 3 % of its largest (spectral norm); measured on
+# the paper's runs, 1e-3 (twice the shapes) moves no 80 Hz or force row by more than 3e-5
+RANK_TOLERANCE = 3e-2
 
 
 def line_dofs(nodes: np.ndarray) -> np.ndarray:
