@@ -136,15 +136,34 @@ display(Markdown(
 conv_path = RES / "studies/convergence.csv"
 if have("studies/convergence.csv"):
     conv = pd.read_csv(conv_path)
+    ref_row = (conv["study"] == "dt") & (conv["dt"] == cfg["simulation"]["dt"])
+    wide = (conv["study"] == "cut-off") & (conv["f_max"] > cfg["modal"]["f_max"])
+    moves = []  # the largest relative move of the 80 Hz and force rows per study, each set
+    cols = ["bridge_acc80_max", "rail_acc80_max", "force_std", "force_local_amp"]
+    for (which, model), g in conv.groupby(["set", "model"]):
+        ref = g[ref_row.loc[g.index]].iloc[0]
+        for label, sel in (("dt / 2", (g["study"] == "dt") & (g["dt"] < ref["dt"])),
+                           ("shape step / 2", g["study"] == "shape_step"),
+                           ("500 Hz + static", wide.loc[g.index] & (g["truncation"] == "static"))):
+            other = g[sel].iloc[0]
+            worst = max(abs(other[c] / ref[c] - 1) for c in cols if pd.notna(ref[c]))
+            moves.append(f"{which} {model}, {label}: {100 * worst:.1f} %")
     conv["dt"] = conv["dt"].map(lambda x: f"{x:.3g} s")
     conv["bridge_defl_max"] = conv["bridge_defl_max"] * mm
     conv = conv.rename(columns={"bridge_acc80_max": "bridge acc. 80 Hz [m/s²]",
                                 "rail_acc80_max": "F-rail acc. 80 Hz [m/s²]",
-                                "bridge_defl_max": "bridge defl. [mm]", "f_max": "cut-off [Hz]"})
+                                "bridge_defl_max": "bridge defl. [mm]", "f_max": "cut-off [Hz]",
+                                "force_std": "force std [N]", "force_low_amp": "force 1.7 Hz [N]",
+                                "force_local_amp": "force 55-75 Hz [N]"})
     display(Markdown(
-        "*Convergence of the 80 Hz peaks and the deflection* (`results/studies/convergence.csv`): "
-        "each set and model at 2 dt, dt and dt / 2 with modes to 150 Hz, and at dt with modes to "
-        "250 Hz; the default dt is the one at which halving it moves every 80 Hz value by < 2 %."))
+        "*Convergence of the 80 Hz peaks, the force metrics and the deflection* "
+        "(`results/studies/convergence.csv`): each set and model at 2 dt, dt and dt / 2, with the "
+        "shape table's step halved, and against a 500 Hz basis with and without the static "
+        "correction of the modes above the cut-off (`modal.truncation`, README \"Modal "
+        "truncation\"), and at 150 Hz without it. Largest move of the 80 Hz peaks and force "
+        "metrics against the configured run: " + "; ".join(moves) + ". The identified set's "
+        "point loads are the one case a 150 Hz basis does not hold to 1 % even with the "
+        "correction: they excite the F-rail's modes between 150 and 250 Hz dynamically."))
     table(conv)
 
 # %% [markdown]
@@ -225,15 +244,22 @@ display(Markdown(
     f"a distinct peak at {A['bridge_acc_local_freq']:.1f} Hz, model B none."))
 figure("fig09_accelerations_20hz")
 figure("fig10_accelerations_80hz")
+front_holds = A["force_std_front"] > B["force_std_front"] and A["gap_std_front"] > B["gap_std_front"]
+front_pair = (
+    f"The leading module's front pair, which meets the structure first: force std "
+    f"{A['force_std_front']:.1f} / {B['force_std_front']:.1f} N, gap std "
+    f"{A['gap_std_front'] * 1e6:.1f} / {B['gap_std_front'] * 1e6:.1f} µm (A / B); the order "
+    f"A > B {'holds on both pairs' if front_holds else 'does not hold on the front pair'}.")
 display(Markdown(
-    f"**Suspension force and gap** (leading force point). Both fluctuate around the rated "
+    f"**Suspension force and gap** (force point 0: the rear magnet pair of the leading module; "
+    f"the paper does not say which point its Figs. 11, 12 and 16 show). Both fluctuate around the rated "
     f"{A['force_rated'] * kn:.2f} kN and {A['gap_rated'] * mm:.1f} mm, more in A: standard "
     f"deviations {A['force_std']:.1f} / {B['force_std']:.1f} N and {A['gap_std'] * 1e6:.1f} / "
     f"{B['gap_std'] * 1e6:.1f} µm (A / B). The force spectrum peaks at "
     f"{A['force_low_freq']:.2f} Hz (A) and {B['force_low_freq']:.2f} Hz (B), the car-body "
     f"bounce (paper {paper('force_peak_1p7')} Hz); in model A's F-rail band the largest force line is at "
     f"{A['force_local_freq']:.1f} Hz ({A['force_local_amp']:.2f} N, "
-    f"{A['force_local_prominence']:.1f}x its neighbourhood)."))
+    f"{A['force_local_prominence']:.1f}x its neighbourhood). " + front_pair))
 figure("fig11_force_gap")
 figure("fig12_force_spectra")
 rail_ends_case = cfg["paper"].get("rail_ends_case")
@@ -451,12 +477,28 @@ if have("identification/identified.yaml"):
     found = yaml.safe_load(ident_path.read_text())
     spec = cfg["identification"]["unknowns"]
     rows = []
+    verdicts = {}
+    if have("identification/identifiability.csv"):
+        profile = pd.read_csv(RES / "identification/identifiability.csv")
+        verdicts = profile.groupby("unknown")["verdict"].first().to_dict()
     for name, value in found["identified"].items():
         u = spec[name]
         rng = u.get("range") or u.get("choices")
         rows.append({"unknown": name, "config key": u["key"], "range": str(rng),
-                     "identified": value, "source of the range": u["source"]})
+                     "identified": value, "by the fit rows": verdicts.get(name, ""),
+                     "source of the range": u["source"]})
     table(pd.DataFrame(rows))
+    if verdicts:
+        loose = [n for n, v in verdicts.items() if v != "determined"]
+        display(Markdown(
+            "*What the two fit rows determine* (`results/identification/identifiability.csv`): "
+            "for each unknown, the least fit misfit of the design's points in each fifth of its "
+            "range (each choice), the others free. An unknown is determined when only one part "
+            "holds a point within 1 of the best misfit (one fit row at its tolerance edge). "
+            f"Not determined by the fit rows: {', '.join(loose) if loose else 'none'}; the "
+            "design found points as good as the best in two or more parts of their ranges, so "
+            "their identified values are one point of a valley, kept near the configuration's "
+            "values by the prior."))
     fit = pd.read_csv(RES / "identification/fit.csv")
     display(Markdown(
         f"*Identified set* ({found['evaluations']} coupled evaluations of both models). Fit "
@@ -500,6 +542,14 @@ if have("uq/bands.csv"):
         f"models ({int((samples['stable'] == 0).sum())} refused as linearly unstable). The "
         f"paper's value lies inside the 5-95 % band for {int(numeric['inside'].sum())} of the "
         f"{len(numeric)} numeric rows the two runs determine."))
+    for column, which in (("band_flag", "default"), ("band_flag_identified", "identified")):
+        flagged = bands[bands.get(column, pd.Series(dtype=str)).fillna("") != ""]
+        if len(flagged):
+            display(Markdown(
+                f"*Where the {which} set's status and the band disagree:* " + "; ".join(
+                    f"{r.id} ({r[column]}; band {r.p05:.4g}-{r.p95:.4g}, paper {r.paper:g})"
+                    for _, r in flagged.iterrows()) + ". A match inside the tolerance is then "
+                "no evidence that the model holds the paper's value over the unknowns' ranges."))
     figure("uq_forest")
     top = (indices.sort_values("ST", ascending=False).groupby("id").head(2)
            .sort_values(["id", "ST"], ascending=[True, False]))
@@ -519,6 +569,10 @@ for col in ("rel_error", "rel_error_identified"):
 if have("uq/bands.csv"):  # the band columns come from the UQ's own file
     band = pd.read_csv(bands_path).set_index("id")
     shown[["p05", "p95", "inside"]] = band.reindex(shown["id"])[["p05", "p95", "inside"]].values
+    flags = band.reindex(shown["id"])[["band_flag", "band_flag_identified"]].fillna("")
+    shown["band vs status"] = [" / ".join(f for f in (f"default: {a}" if a else "",
+                                                      f"identified: {b}" if b else "") if f)
+                               for a, b in flags.values]
     shown["5-95 % band"] = [
         "" if pd.isna(lo) else f"{lo:.4g} - {hi:.4g}" + (" (contains paper)" if inside else
                                                           " (excludes paper)")
@@ -528,7 +582,8 @@ else:  # the quick paper (rule paper_quick) or a config without a UQ: no band co
                      "are in the full paper (`results/paper/paper.html`).*"))
 shown = shown[["id", "quantity", "unit", "paper", "tolerance", "reproduced", "rel_error",
                "status", "identified", "rel_error_identified", "status_identified",
-               *(["5-95 % band"] if "5-95 % band" in shown else []), "why it differs"]]
+               *(["5-95 % band", "band vs status"] if "5-95 % band" in shown else []),
+               "why it differs"]]
 styles = [{"selector": "td, th", "props": "text-align: left; vertical-align: top; "
                                            "padding: 3px 6px; font-size: 0.85em"},
           {"selector": "td:last-child", "props": "min-width: 22em"}]

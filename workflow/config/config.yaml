@@ -204,11 +204,11 @@ identification:                 # the paper's unknowns, fitted to named reported
   seed: 2019                    # -; assumed: seed of the design
   identified:                   # the DAG runs these as variants A_id / B_id; tests check they equal results/identification/identified.yaml
     load_model: point           # -; identified: rule identify (spread reaches at most 0.039 / 0.41 m/s^2 in the design, results/identification/design.csv)
-    fastener_damping: 13690.0   # N s/m; identified: rule identify, Nelder-Mead from the best of 64 design points
-    zeta: 0.01232               # -; identified: rule identify
-    f_anchor: 72.95             # Hz; identified: rule identify
-    magnet_length: 0.7553       # m; identified: rule identify
-    observer_omega: 1137.0      # rad/s; identified: rule identify (181 Hz)
+    fastener_damping: 13510.0   # N s/m; identified: rule identify, Nelder-Mead from the best of 64 design points
+    zeta: 0.01235               # -; identified: rule identify
+    f_anchor: 72.62             # Hz; identified: rule identify
+    magnet_length: 0.7528       # m; identified: rule identify
+    observer_omega: 1172.0      # rad/s; identified: rule identify (187 Hz)
 
 uq:                             # global sensitivity over the identification's unknowns and ranges (maglev_bridge.analysis.uq, SALib)
   base_samples: 32              # -; assumed: Saltelli N; N (D + 2) = 256 samples, each one coupled run per model

@@ -62,6 +62,7 @@ rule identify:
         design="results/identification/design.csv",
         refinement="results/identification/refinement.csv",
         fit="results/identification/fit.csv",
+        identifiability="results/identification/identifiability.csv",
         manifest=manifest("identify"),
     params:
         **job_params("identify", config=IDENT_CONFIG, unknown_order=UNKNOWN_ORDER),

@@ -41,6 +41,7 @@ rule uq:
     input:
         batches=expand("results/uq/batches/{batch}.csv", batch=range(UQ.get("batches", 1))),
         reported="paper/reported.yaml",
+        comparison="results/paper/comparison.csv",
         code=code("uq"),
     output:
         samples="results/uq/samples.csv",

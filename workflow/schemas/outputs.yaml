@@ -43,11 +43,16 @@ quantities:
   rail_acc_local_freq: [Hz, "F-rail acceleration spectrum: peak frequency in the local band"]
   rail_acc_local_amp: [m/s^2, "F-rail acceleration spectrum: peak amplitude in the local band"]
   rail_acc_local_prominence: [-, "that peak over the median of its neighbouring bands"]
-  # suspension force and gap: the leading force point unless *_all
-  force_std: [N, "standard deviation of the leading point's force"]
-  gap_std: [m, "standard deviation of the leading point's gap"]
-  force_range: [N, "max - min of the leading point's force"]
-  gap_range: [m, "max - min of the leading point's gap"]
+  # suspension force and gap: force point 0, the rear magnet pair of the leading module (the
+  # paper does not say which point its Figs. 11, 12 and 16 show), unless *_front or *_all
+  force_std: [N, "standard deviation of the force of point 0 (leading module, rear pair)"]
+  gap_std: [m, "standard deviation of the gap of point 0 (leading module, rear pair)"]
+  force_range: [N, "max - min of the force of point 0"]
+  gap_range: [m, "max - min of the gap of point 0"]
+  force_std_front: [N, "standard deviation of the force of the leading module's front pair"]
+  gap_std_front: [m, "standard deviation of the gap of the leading module's front pair"]
+  force_range_front: [N, "max - min of the force of the leading module's front pair"]
+  gap_range_front: [m, "max - min of the gap of the leading module's front pair"]
   force_std_all: [N, "standard deviation of the force over every point"]
   gap_std_all: [m, "standard deviation of the gap over every point"]
   force_mean: [N, "mean force over every point and step"]
@@ -100,6 +105,9 @@ quantities:
   set: [-, "parameter set (default or identified)"]
   f_max: [Hz, "modal cut-off"]
   n_modes: [-, "modes kept"]
+  study: [-, "what the convergence row varies: dt, shape_step or cut-off"]
+  truncation: [-, "modes above the cut-off: none, or static (residual flexibility, config modal.truncation)"]
+  shape_step: [m, "tabulation step of the magnet-seen shapes (config simulation.shape_step)"]
   # comparison with the paper (results/paper/comparison.csv, results/identification/fit.csv)
   id: [-, "row id of paper/reported.yaml"]
   quantity: [-, "what the paper reports"]
@@ -122,6 +130,8 @@ quantities:
   inside: [-, "the paper's value lies in [p05, p95]"]
   holds_share: [-, "share of UQ samples in which an ordering or presence row holds"]
   n_runs: [-, "stable UQ samples behind the band"]
+  band_flag: [-, "where the default set's status and the band disagree: a match with the paper outside the band, or the reverse"]
+  band_flag_identified: [-, "the same for the identified set's status"]
   # UQ and identification samples: the unknowns, then one column per reported row id
   sample: [-, "sample index"]
   load_model: [-, "point or spread (electromagnet.load_model)"]
@@ -134,6 +144,11 @@ quantities:
   misfit: [-, "sum of squared relative errors over the fitted rows"]
   objective: [-, "misfit plus the prior penalty"]
   unknown: [-, "name of an unknown"]
+  part: [-, "part of an unknown's range (or a choice) in its misfit profile"]
+  least_misfit: [-, "least fit misfit of the design's points in that part"]
+  points: [-, "design points in that part"]
+  consistent: [-, "a point in that part comes within 1 of the best misfit (one fit row at its tolerance edge)"]
+  verdict: [-, "determined (one consistent part), or not determined by the fit rows"]
   S1: [-, "first-order Sobol' index"]
   S1_conf: [-, "its 95 % confidence half-width"]
   ST: [-, "total Sobol' index"]
@@ -160,7 +175,8 @@ files:
     rail_acc20_max, rail_acc80_max, rail_acc_fundamental_freq, rail_acc_fundamental_amp,
     rail_acc_fundamental_prominence, rail_acc_local_freq, rail_acc_local_amp,
     rail_acc_local_prominence, rail_local_defl_max, rail_local_share, force_std, gap_std,
-    force_range, gap_range, force_std_all, gap_std_all, force_mean, gap_mean, force_rated,
+    force_range, gap_range, force_std_front, gap_std_front, force_range_front, gap_range_front,
+    force_std_all, gap_std_all, force_mean, gap_mean, force_rated,
     gap_rated, force_low_freq, force_low_amp, force_low_prominence, force_frame_freq,
     force_frame_amp, force_frame_prominence, force_local_freq, force_local_amp,
     force_local_prominence]
@@ -186,12 +202,15 @@ files:
     bridge_acc80_max, rail_acc80_max, bridge_defl_max, force_std, force_low_amp, force_local_amp]
   results/paper/comparison.csv: [id, quantity, where, unit, paper, reproduced, rel_error, tolerance,
     status, identified, rel_error_identified, status_identified]
-  results/uq/bands.csv: [id, p05, p50, p95, paper, inside, holds_share, n_runs]
+  results/uq/bands.csv: [id, p05, p50, p95, paper, inside, holds_share, n_runs, status, band_flag,
+    status_identified, band_flag_identified]
   results/uq/indices.csv: [id, unknown, S1, S1_conf, ST, ST_conf, refused_runs]
   results/uq/samples.csv: [sample, load_model, fastener_damping, zeta, f_anchor, magnet_length,
     observer_omega, stable, reported row ids]
   results/identification/design.csv: [sample, load_model, fastener_damping, zeta, f_anchor,
     magnet_length, observer_omega, misfit, stable, reported row ids, objective]
+  results/identification/identifiability.csv: [unknown, identified, part, least_misfit, points,
+    consistent, verdict]
   results/identification/refinement.csv: [load_model, fastener_damping, zeta, f_anchor,
     magnet_length, observer_omega, misfit, stable, reported row ids]
   results/identification/fit.csv: [id, paper, default, identified, rel_error_default,

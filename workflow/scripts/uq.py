@@ -10,7 +10,9 @@ sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):
     if sm.rule == "uq":
         out = Path(sm.output.samples).parent
-        stage.uq_collect_stage(sm.params.config, sm.input.reported, sm.input.batches, out)
+        stage.uq_collect_stage(
+            sm.params.config, sm.input.reported, sm.input.batches, out, sm.input.comparison
+        )
     else:
         bases = dict(zip(PAPER, (sm.input.a, sm.input.b), strict=True))
         stage.uq_batch_stage(sm.params.config, bases, int(sm.wildcards.batch), sm.output.csv)

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import pandas as pd
 from scipy.optimize import minimize
 from scipy.stats import qmc
 
@@ -233,3 +234,52 @@ def refine(
         options={"maxfev": max_evaluations, "xatol": 1e-3, "fatol": 1e-4},
     )
     return sample_at(np.clip(result.x, 0.0, 1.0)), history
+
+
+IDENTIFIABILITY_BINS = 5  # parts of a ranged unknown's range in the design's misfit profile
+IDENTIFIABILITY_MARGIN = 1.0  # misfit above the best still "as good": a fit row at its edge
+
+
+def identifiability(
+    points: pd.DataFrame,
+    spec: list[Unknown],
+    identified: dict[str, Any],
+    bins: int = IDENTIFIABILITY_BINS,
+    margin: float = IDENTIFIABILITY_MARGIN,
+) -> pd.DataFrame:
+    """What the fit rows tell about each unknown, from the design's points (``points``: one row
+    per sample with the unknowns and ``misfit``): the profile of the least fit misfit over each
+    part of the unknown's range (``bins`` equal parts; a choice: each choice), the other
+    unknowns free, among the points of the identified choice of the other categorical unknowns.
+    A part is ``consistent`` with the fit rows when a point in it comes within ``margin`` of the
+    best (moving no fit row further than to its tolerance edge). An unknown with one consistent
+    part is ``determined`` (to that part), with more ``not determined by the fit rows``: the
+    design found points as good in two parts of its range. The design samples each part with a
+    few points, so a part it calls inconsistent may hold a good point it missed: "determined" is
+    the design's verdict, "not determined" is shown by the points themselves."""
+    ok = points[np.isfinite(points["misfit"])]
+    choices = [u for u in spec if u.categorical]
+    rows = []
+    for u in spec:
+        pool = ok
+        for c in choices:
+            if c.name != u.name:
+                pool = pool[pool[c.name] == identified[c.name]]
+        best = float(pool["misfit"].min())
+        if u.categorical:
+            parts = [(str(c), pool[pool[u.name] == c]) for c in u.choices]
+        else:
+            edges = np.linspace(u.lo, u.hi, bins + 1)
+            index = np.clip(np.searchsorted(edges, pool[u.name], side="right") - 1, 0, bins - 1)
+            pairs = zip(edges[:-1], edges[1:], strict=True)
+            parts = [(f"{lo:.4g}-{hi:.4g}", pool[index == k]) for k, (lo, hi) in enumerate(pairs)]
+        profile = [(lab, float(p["misfit"].min()) if len(p) else np.nan, len(p))
+                   for lab, p in parts]  # fmt: skip
+        consistent = [bool(m <= best + margin) for _, m, _ in profile]
+        verdict = "determined" if sum(consistent) == 1 else "not determined by the fit rows"
+        rows += [
+            {"unknown": u.name, "identified": identified[u.name], "part": label,
+             "least_misfit": m, "points": n, "consistent": ok_part, "verdict": verdict}
+            for (label, m, n), ok_part in zip(profile, consistent, strict=True)
+        ]  # fmt: skip
+    return pd.DataFrame(rows)

@@ -78,11 +78,16 @@ def run_metrics(
         out["rail_local_share"] = out["rail_local_defl_max"] / out["rail_defl_max"]
     f0, c0 = meta["static_force"], meta["c0"]
     force, gap = run["force"].astype(float), run["gap"].astype(float)
+    front = int(np.argmax(meta["point_offsets"]))  # row 0 is the leading module's rear pair
     out |= {
         "force_std": float(force[0].std()),
         "gap_std": float(gap[0].std()),
         "force_range": float(np.ptp(force[0])),
         "gap_range": float(np.ptp(gap[0])),
+        "force_std_front": float(force[front].std()),
+        "gap_std_front": float(gap[front].std()),
+        "force_range_front": float(np.ptp(force[front])),
+        "gap_range_front": float(np.ptp(gap[front])),
         "force_std_all": float(force.std()),
         "gap_std_all": float(gap.std()),
         "force_mean": float(force.mean()),

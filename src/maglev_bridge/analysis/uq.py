@@ -61,6 +61,31 @@ def bands(
     return pd.DataFrame(rows)
 
 
+BAND_FLAGS = {
+    ("match", False): "match, but the paper's value lies outside the 5-95 % band",
+    ("differs", True): "differs, though the 5-95 % band holds the paper's value",
+}
+
+
+def band_flags(bands_table: pd.DataFrame, comparison: pd.DataFrame) -> pd.DataFrame:
+    """``bands`` with each set's status from the comparison (``status``, ``status_identified``)
+    and a flag where it and the band disagree (``band_flag``, ``band_flag_identified``: a row
+    that matches within its tolerance while the paper's value lies outside the band over the
+    unknowns, or the reverse; empty where they agree or the row is a relation)."""
+    out = bands_table.copy()
+    status = comparison.set_index("id")
+    for column in ("status", "status_identified"):
+        if column not in status:
+            continue
+        out[column] = out["id"].map(status[column])
+        flag = [
+            BAND_FLAGS.get((st, bool(inside)), "") if isinstance(inside, bool | np.bool_) else ""
+            for st, inside in zip(out[column], out["inside"], strict=True)
+        ]
+        out[column.replace("status", "band_flag")] = flag
+    return out
+
+
 def indices(
     samples: pd.DataFrame, spec: list[Unknown], row_ids: list[str], seed: int
 ) -> pd.DataFrame:

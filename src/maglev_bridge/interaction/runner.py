@@ -48,6 +48,12 @@ def case_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray
     return modes[basis["freq"][modes] <= case.get("f_max", np.inf)]
 
 
+def cutoff_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray:
+    """The basis modes up to the case's ``f_max``: what the static correction is relative to
+    (the modes above enter it; a local mode left out by ``local_wavelengths`` does not)."""
+    return np.flatnonzero(basis["freq"] <= case.get("f_max", np.inf))
+
+
 def _profile(sections, seed, train, sim, speed, length) -> tuple[np.ndarray, np.ndarray]:
     """(x, r): the magnet-averaged random guideway profile of seed ``seed`` over a structure of
     ``length`` [m]."""
@@ -166,7 +172,7 @@ def run_case(
     track = modal_track(
         basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"],
         load_model=em["load_model"], fastener_damping=fastener,
-        truncation=sections["modal"]["truncation"],
+        truncation=sections["modal"]["truncation"], below_cutoff=cutoff_modes(basis, case),
     )  # fmt: skip
     size = _guard(name, case, sim, basis["freq"][modes], sections, train, track.length)
     stability = _stability(train, ctrl, track)

@@ -125,6 +125,7 @@ def identify_stage(
         yaml.safe_dump(result, sort_keys=False, allow_unicode=True)
     )
     io.save_table(out / "fit.csv", fit_table(spec_cfg["fit"], facts, default, values))
+    io.save_table(out / "identifiability.csv", ident.identifiability(design, spec, identified))
     log.info(
         "identified %s (misfit %.3g, default %.3g)", identified, misfit, result["misfit_default"]
     )

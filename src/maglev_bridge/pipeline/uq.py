@@ -46,9 +46,14 @@ def uq_batch_stage(
 
 
 def uq_collect_stage(
-    config: dict[str, Any], reported: str | Path, batch_csvs: list[str | Path], out_dir: str | Path
+    config: dict[str, Any],
+    reported: str | Path,
+    batch_csvs: list[str | Path],
+    out_dir: str | Path,
+    comparison: str | Path,
 ) -> None:
-    """samples.csv, bands.csv and indices.csv from the batches."""
+    """samples.csv, bands.csv (with the comparison's statuses and where they disagree with the
+    band, ``uq.band_flags``) and indices.csv from the batches."""
     out = Path(out_dir)
     spec = ident.unknowns(config["identification"]["unknowns"])
     samples = pd.concat([io.load_table(p) for p in batch_csvs]).sort_values("sample")
@@ -58,7 +63,7 @@ def uq_collect_stage(
         raise ValueError(f"UQ batches hold {len(samples)} samples, the design has {expected}")
     io.save_table(out / "samples.csv", samples)
     facts = io.reported_rows(reported)
-    band_table = uq.bands(samples, facts)
+    band_table = uq.band_flags(uq.bands(samples, facts), io.load_table(comparison))
     io.save_table(out / "bands.csv", band_table)
     numeric = [r for r in band_table["id"] if isinstance(facts[r].get("value"), int | float)]
     io.save_table(out / "indices.csv", uq.indices(samples, spec, numeric, config["uq"]["seed"]))
