@@ -93,7 +93,8 @@ def test_kept_modes_plus_residual_are_the_static_solution(load_model):
     line = np.zeros(len(x))  # the kernel's residual displacement at the magnets (upward)
     on = np.arange(len(x))
     Pr, PrT = np.ascontiguousarray(Pr), np.ascontiguousarray(Pr.T)
-    add_residual(Pr, PrT, on, len(x), f, np.empty(Pr.shape[1]), np.empty(len(x)), line)
+    buffers = np.empty(Pr.shape[1]), np.empty(len(x)), np.empty(len(x))
+    add_residual(Pr, PrT, on, len(x), f, *buffers, line)
     assert line == pytest.approx(-(Pr @ (Pr.T @ f)), rel=1e-12)
 
 

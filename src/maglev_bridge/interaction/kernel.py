@@ -63,29 +63,6 @@ def residual_rows(on, n_on, rows, weights, r, table, Pr, PrT):
 
 
 @njit(cache=True, inline="always")
-def add_residual(Pr, PrT, on, n_on, force, y, w_on, line):
-    """line[j] -= sum_c Pr[j, c] y_c with y = Pr^T f: the quasi-static displacement of the
-    modes left out (residual flexibility, R_mag = Pr Pr^T) under the trial forces; both sums
-    as updates along memory (vectorised)."""
-    if Pr.shape[1] == 0:
-        return
-    y[:] = 0.0
-    for i in range(n_on):
-        j = on[i]
-        fj = force[j]
-        for c in range(Pr.shape[1]):
-            y[c] += Pr[j, c] * fj
-    for i in range(n_on):
-        w_on[i] = 0.0
-    for c in range(PrT.shape[0]):
-        yc = y[c]
-        for i in range(n_on):
-            w_on[i] += PrT[c, i] * yc
-    for i in range(n_on):
-        line[on[i]] -= w_on[i]
-
-
-@njit(cache=True, inline="always")
 def generalised_load(P, on, n_on, force, out):
     """out = P^T f over the active force points (the modal load per unit mass)."""
     out[:] = 0.0
@@ -108,6 +85,19 @@ def line_displacement(PT, on, n_on, q, w_on, out):
     out[:] = 0.0
     for i in range(n_on):
         out[on[i]] = w_on[i]
+
+
+@njit(cache=True, inline="always")
+def add_residual(Pr, PrT, on, n_on, force, y, w_on, res_line, line):
+    """line[j] -= sum_c Pr[j, c] y_c with y = Pr^T f: the quasi-static displacement of the
+    modes left out (residual flexibility, R_mag = Pr Pr^T) under the trial forces, by the
+    modal sums' own loops (``generalised_load``, ``line_displacement``)."""
+    if Pr.shape[1] == 0:
+        return
+    generalised_load(Pr, on, n_on, force, y)
+    line_displacement(PrT, on, n_on, y, w_on, res_line)
+    for i in range(n_on):
+        line[on[i]] -= res_line[on[i]]
 
 
 @njit(cache=True, inline="always")
@@ -188,7 +178,7 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
     ``s``: the state's gap and gap integral.
     Returns (status, iterations, err)."""
     guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, offsets = bufs
-    (P, PT, on, Pr, PrT, y), (s_gap, s_int) = shapes, s
+    (P, PT, on, Pr, PrT, y, res_line), (s_gap, s_int) = shapes, s
     bdt2, f0, inv_d, inv_q = law.bdt2, law.f0, lin[0], lin[3]
     proportional, tol, max_iterations = limits
     err = 0.0
@@ -207,7 +197,7 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
                     acc_d += (guess[POINTS_PER_MODULE * mod + p] - f0) * f_to_acc[p, d]
                 acc_f[mod, d] = acc_d
         line_displacement(PT, on, n_on, q_new, w_on, line)
-        add_residual(Pr, PrT, on, n_on, guess, y, w_on, line)
+        add_residual(Pr, PrT, on, n_on, guess, y, w_on, res_line, line)
         err = evaluate(law, offsets, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
         if err < tol:
             return OK, it, err
@@ -253,7 +243,7 @@ def advance(n0, n1, chunk, model, s, h):
     P, PT, on = np.empty((n_pts, n_q)), np.empty((n_q, n_pts)), np.empty(n_pts, dtype=np.int64)
     rtable = model.residual_table
     Pr, PrT = np.empty((n_pts, rtable.shape[1])), np.empty((rtable.shape[1], n_pts))
-    y = np.empty(rtable.shape[1])
+    y, res_line = np.empty(rtable.shape[1]), np.empty(n_pts)
     free_q, free_u = np.empty((FREE_ROWS, n_q)), np.empty((FREE_ROWS, n_mod, N_DOF))
     guess, Pf, w = np.empty(n_pts), np.empty(n_q), np.empty((W_ROWS, n_pts))
     acc_f = np.empty((n_mod, N_DOF))
@@ -265,7 +255,8 @@ def advance(n0, n1, chunk, model, s, h):
     vehicle = (model.damping_v, model.stiffness_v, model.inv_v)
     limits = (proportional, model.tol, model.max_iterations)
     P_obs, Q_obs, force_to_acc = model.P_obs, model.Q_obs, model.force_to_acc
-    shapes, gap_state = (P, PT, on, Pr, PrT, y), (gap, integral)  # what the force iteration reads
+    shapes = (P, PT, on, Pr, PrT, y, res_line)  # what the force iteration reads
+    gap_state = (gap, integral)
     first = (n0 + stride - 1) // stride  # the first history column of this chunk
     out = row_buffers((n1 - 1) // stride + 1 - first, n_q, n_pts, n_mod)
     for n in range(n0, n1):
