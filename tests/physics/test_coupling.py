@@ -276,23 +276,25 @@ def test_coupled_poles_at_the_ends(tracks, vehicle, where):
     assert split.max_real == pytest.approx(full.max_real, rel=1e-10)
 
 
-def test_a_single_local_mode_case_keeps_the_other_local_modes_out_of_the_correction(config, bases):
-    """Fig. 16's cases keep the global modes and one local mode: the static correction is that
-    of the modes above the cut-off, the same as the full case's, and does not bring back the
-    local modes the case leaves out (relative to its kept modes it would: the F-rail's static
-    flexibility under a magnet then grows several-fold)."""
+def test_a_case_that_selects_its_modes_runs_without_the_correction(config, bases, sections):
+    """Fig. 16's cases keep the global modes and one local mode: a modal decomposition, which
+    the static correction would undo above the cut-off (relative to the kept modes it would
+    bring back the F-rail's local flexibility several-fold; relative to all modes below the
+    cut-off it would still add the rail's local modes above it), so such a case runs with
+    ``truncation: none`` and says so in its meta; the full case keeps the correction."""
     from maglev_bridge.interaction.runner import case_modes, cutoff_modes
     from maglev_bridge.structure.track import modal_track
 
     basis = bases["A"]
     case = {"model": "A", "speed_kmh": 100.0, "local_wavelengths": [7.2]}
+    short = with_simulation(sections, free_vibration=0.0, approach=0.5)
+    _, meta = run_case(basis, case, short, "A_100_L7.2")
+    assert meta["truncation"] == "none" and meta["residual_shapes"] == 0
+    assert sections["modal"]["truncation"] == "static"
     kept, below = case_modes(basis, case), cutoff_modes(basis, case)
     assert len(kept) < len(below) == len(basis["freq"])
     args = (config["bridge"]["damping"], config["train"]["l_s"], 0.01, "spread")
-    one = modal_track(basis, kept, *args, truncation="static", below_cutoff=below)
     full = modal_track(basis, below, *args, truncation="static")
     wrong = modal_track(basis, kept, *args, truncation="static")
     x = np.linspace(1.0, 24.0, 47)
-    assert np.array_equal(one.residual_table, full.residual_table)
-    assert np.array_equal(one.residual_output("rail", x), full.residual_output("rail", x))
     assert wrong.residual_output("rail", x).max() > 3 * full.residual_output("rail", x).max()
