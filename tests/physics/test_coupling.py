@@ -137,8 +137,8 @@ IDENTIFIED_A_CUTOFF = pytest.mark.xfail(
     strict=True,
     reason="the identified set's point loads (eq. 7 as printed) on the F-rail excite its modes "
     "between 150 and 250 Hz dynamically, which no static correction supplies: 150 Hz + static "
-    "against 500 Hz + static, rail 80 Hz +2.9 % (1.223 vs 1.188 m/s^2), force std -3.7 % "
-    "(136.1 vs 141.3 N); bridge 80 Hz +0.3 %. 250 Hz + static is within 0.9 % on every row; "
+    "against 500 Hz + static, rail 80 Hz +2.8 % (1.247 vs 1.213 m/s^2), force std -3.7 % "
+    "(136.9 vs 142.2 N); bridge 80 Hz +0.3 %. 250 Hz + static is within 0.9 % on every row; "
     "with spread loads the same set is within 1.0 % at 150 Hz (README 'Modal truncation').",
 )
 
