@@ -390,6 +390,7 @@ def paper_inputs(with_uq):
         }
         if "identification" in config:
             out["design"] = "results/identification/design.csv"
+            out["identifiability"] = "results/identification/identifiability.csv"
         if config["paper"].get("rail_ends_case"):
             out["rail_ends"] = f"results/metrics/{config['paper']['rail_ends_case']}.json"
         return out
