@@ -282,7 +282,7 @@ def test_a_case_that_selects_its_modes_runs_without_the_correction(config, bases
     bring back the F-rail's local flexibility several-fold; relative to all modes below the
     cut-off it would still add the rail's local modes above it), so such a case runs with
     ``truncation: none`` and says so in its meta; the full case keeps the correction."""
-    from maglev_bridge.interaction.runner import case_modes, cutoff_modes
+    from maglev_bridge.interaction.runner import case_modes
     from maglev_bridge.structure.track import modal_track
 
     basis = bases["A"]
@@ -291,8 +291,8 @@ def test_a_case_that_selects_its_modes_runs_without_the_correction(config, bases
     _, meta = run_case(basis, case, short, "A_100_L7.2")
     assert meta["truncation"] == "none" and meta["residual_shapes"] == 0
     assert sections["modal"]["truncation"] == "static"
-    kept, below = case_modes(basis, case), cutoff_modes(basis, case)
-    assert len(kept) < len(below) == len(basis["freq"])
+    kept, below = case_modes(basis, case), np.arange(len(basis["freq"]))
+    assert len(kept) < len(below)
     args = (config["bridge"]["damping"], config["train"]["l_s"], 0.01, "spread")
     full = modal_track(basis, below, *args, truncation="static")
     wrong = modal_track(basis, kept, *args, truncation="static")

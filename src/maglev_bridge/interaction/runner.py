@@ -50,16 +50,11 @@ def case_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray
 
 def case_truncation(case: dict[str, Any], sections: dict[str, dict[str, Any]]) -> str:
     """``modal.truncation``, except ``none`` for a case that selects its modes
-    (``local_wavelengths``, Fig. 16): such a case is defined by its modal content, and the
+    (``local_wavelengths``, Fig. 16; a case's own ``f_max`` is a cut-off, corrected as any):
+    such a case is defined by its modal content, and the
     static correction would bring back above the cut-off the F-rail flexibility it leaves out
     below it (measured: the identified 7.2 m case's 55-75 Hz force peak 4.94 -> 6.69 N)."""
     return "none" if case.get("local_wavelengths") else sections["modal"]["truncation"]
-
-
-def cutoff_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray:
-    """The basis modes up to the case's ``f_max``: what the static correction is relative to
-    (the modes above enter it; a local mode left out by ``local_wavelengths`` does not)."""
-    return np.flatnonzero(basis["freq"] <= case.get("f_max", np.inf))
 
 
 def _profile(sections, seed, train, sim, speed, length) -> tuple[np.ndarray, np.ndarray]:
@@ -180,7 +175,7 @@ def run_case(
     track = modal_track(
         basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"],
         load_model=em["load_model"], fastener_damping=fastener,
-        truncation=case_truncation(case, sections), below_cutoff=cutoff_modes(basis, case),
+        truncation=case_truncation(case, sections),
     )  # fmt: skip
     size = _guard(name, case, sim, basis["freq"][modes], sections, train, track.length)
     stability = _stability(train, ctrl, track)

@@ -88,9 +88,7 @@ class Chunk(NamedTuple):
     weights: np.ndarray  # (n, n_points) linear weight of the next row
     active: np.ndarray  # (n, n_points) force point on the structure
     profile: np.ndarray  # (n, n_points) guideway irregularity, or (1, n_points) zeros
-    residual: (
-        np.ndarray
-    )  # (n, n_points, n_outputs) R(output, magnet) [m/N] (``structure.residual``)
+    residual: np.ndarray  # (n, n_points, n_outputs) R(output, magnet) [m/N]
 
 
 class History(NamedTuple):

@@ -145,15 +145,12 @@ def modal_track(
     load_model: str = "spread",
     fastener_damping: float = 0.0,
     truncation: str = "none",
-    below_cutoff: np.ndarray | None = None,
 ) -> ModalTrack:
     """Assemble the modal track-bridge for the coupling from a modal basis (track 0 loaded),
     its outputs at the basis' output point (``output_line``, ``output_x``; the F-rail above
     it when there is one); ``fastener_damping`` [N s/m per fastener] adds rail-pad dashpots;
-    ``truncation`` ``static`` adds the residual flexibility of the modes above the cut-off
-    (``residual``), ``none`` does not. ``below_cutoff``: the basis modes under the case's
-    cut-off (default ``modes``); modes a case leaves out below it on purpose (one local mode of
-    Fig. 16) stay out, they are not above the cut-off."""
+    ``truncation`` ``static`` adds the residual flexibility of the basis modes not in
+    ``modes`` (``residual``), ``none`` does not."""
     if truncation not in res.TRUNCATIONS:
         raise ValueError(f"modal.truncation must be one of {res.TRUNCATIONS}, got {truncation!r}")
     line = loaded_line(basis)
@@ -169,9 +166,8 @@ def modal_track(
         C = C + fastener_damping_matrix(basis, modes, fastener_damping)
     residual_table, residual_outputs = None, None
     if truncation == "static":
-        kept = modes if below_cutoff is None else below_cutoff
         residual_table, residual_outputs = residual_part(
-            basis, kept, magnet_length, step, load_model
+            basis, modes, magnet_length, step, load_model
         )
     return ModalTrack(
         omega=omega,
