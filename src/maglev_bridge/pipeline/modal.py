@@ -23,9 +23,32 @@ def modal_stage(
     npz: str | Path,
     csv: str | Path,
 ) -> dict[str, Any]:
-    """Build a model variant from its sections (``bridge.build``: model and structure entries,
-    ``bridge``, ``track``), extract its modes to ``f_max``, write the basis and the mode
-    table."""
+    """``variant_basis``, written: the basis and the mode table."""
+    basis, meta = variant_basis(sections, modal_cfg, model)
+    io.save_npz(npz, basis, meta)
+    io.save_table(csv, mode_table(basis))
+    return meta
+
+
+def mode_table(basis: dict[str, np.ndarray]) -> pd.DataFrame:
+    """One row per mode: frequency, kind, wavelength, rail energy share, description."""
+    return pd.DataFrame(
+        {
+            "mode": np.arange(1, len(basis["freq"]) + 1),
+            "freq_hz": basis["freq"],
+            "kind": basis["kind"],
+            "wavelength_m": basis["wavelength"],
+            "rail_energy_share": basis["rail_share"],
+            "description": basis["description"],
+        }
+    )
+
+
+def variant_basis(
+    sections: dict[str, Any], modal_cfg: dict[str, Any], model: str
+) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    """(basis, meta): a model variant built from its sections (``bridge.build``: model and
+    structure entries, ``bridge``, ``track``), its modes extracted to ``f_max``."""
     t0 = time.perf_counter()
     structure = build(sections)
     mesh = build_mesh(structure)
@@ -61,16 +84,4 @@ def modal_stage(
         "local_energy_share": modal_cfg["local_energy_share"],
         **sections,
     }
-    io.save_npz(npz, basis, meta)
-    table = pd.DataFrame(
-        {
-            "mode": np.arange(1, len(basis["freq"]) + 1),
-            "freq_hz": basis["freq"],
-            "kind": basis["kind"],
-            "wavelength_m": basis["wavelength"],
-            "rail_energy_share": basis["rail_share"],
-            "description": basis["description"],
-        }
-    )
-    io.save_table(csv, table)
-    return meta
+    return basis, meta

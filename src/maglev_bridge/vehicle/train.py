@@ -58,6 +58,14 @@ class Train:
         return (nose_x + self.module_offsets[:, None] + self.point_offsets[None, :]).ravel()
 
 
+def point_names(point_offsets: np.ndarray, n_modules: int) -> list[str]:
+    """Names of the force points in row order (module-major, as ``Train.point_x``): ``M01P1``
+    is the leading module's front magnet pair, modules counted from the nose and pairs from
+    the front of their module."""
+    rank = np.argsort(np.argsort(-np.asarray(point_offsets))) + 1  # 1 = the largest offset
+    return [f"M{m + 1:02d}P{r}" for m in range(n_modules) for r in rank]
+
+
 def build_train(train: dict[str, Any]) -> Train:
     """Train from the config section ``train``."""
     d, ls, pitch = train["d_s"], train["l_s"], train["module_pitch"]
