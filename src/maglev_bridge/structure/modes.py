@@ -124,16 +124,19 @@ def canonical_modes(mesh: Mesh, f_max: float) -> tuple[np.ndarray, np.ndarray, s
 
 
 def line_shapes(mesh: Mesh, phi: np.ndarray, kind: str) -> dict[str, np.ndarray]:
-    """x_{kind}, phi_{kind}_uz / _ry (n_lines, n_x, n_mode) of the girder or rail lines (empty
-    arrays when the model has none); lines of one kind share their x grid."""
+    """x_{kind}, phi_{kind}_uz / _ry (n_lines, n_x, n_mode) of the girder or rail lines and
+    their node indices ``nodes_{kind}`` (n_lines, n_x) (empty arrays when the model has none);
+    lines of one kind share their x grid."""
     lines = mesh.lines(kind)
     if not lines:
         return {
             f"x_{kind}": np.zeros(0),
+            f"nodes_{kind}": np.zeros((0, 0), dtype=np.int64),
             **{f"phi_{kind}_{d}": np.zeros((0, 0, phi.shape[1])) for d in ("uz", "ry")},
         }
     return {
         f"x_{kind}": mesh.nodes[lines[0], 0],
+        f"nodes_{kind}": np.stack(lines).astype(np.int64),
         f"phi_{kind}_uz": np.stack([phi[6 * n + UZ] for n in lines]),
         f"phi_{kind}_ry": np.stack([phi[6 * n + RY] for n in lines]),
     }

@@ -153,6 +153,12 @@ def modal_track(
     ``modes`` (``residual``), ``none`` does not."""
     if truncation not in res.TRUNCATIONS:
         raise ValueError(f"modal.truncation must be one of {res.TRUNCATIONS}, got {truncation!r}")
+    if truncation == "static" and "flex_loaded" not in basis:
+        raise ValueError(
+            "modal.truncation: static needs the basis' static flexibility (flex_loaded), which "
+            "an imported basis does not carry (it needs the stiffness matrix): set "
+            "modal.truncation: none"
+        )
     line = loaded_line(basis)
     omega = 2 * np.pi * basis["freq"][modes]
     x_first, step, table = shape_table(basis, line, 0, modes, magnet_length, step, load_model)

@@ -1,0 +1,118 @@
+"""External modal bases (``pipeline.modal_files``, docs/modal-basis.md): our model-A basis out
+to CSV and UFF and back in drives the same coupled run, and a basis the run cannot use is
+refused with the reason."""
+
+import copy
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from maglev_bridge.interaction.runner import run_case
+from maglev_bridge.pipeline import modal_files as mf
+
+CASE = {"model": "A", "speed_kmh": 100.0}
+CHANNELS = ("bridge_disp", "bridge_acc", "rail_disp", "rail_acc", "force", "gap", "q")
+
+
+@pytest.fixture(scope="module")
+def untruncated(sections):
+    """Run sections without the static correction, which an imported basis cannot carry."""
+    out = copy.deepcopy(sections)
+    out["modal"]["truncation"] = "none"
+    return out
+
+
+@pytest.fixture(scope="module")
+def reference(bases, untruncated):
+    return run_case(bases["A"], CASE, untruncated, "A_100")[0]
+
+
+def peak_relative(a, b):
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    return float(np.max(np.abs(b - a)) / np.max(np.abs(a - a.mean())))
+
+
+def test_a_basis_through_csv_drives_the_same_run(tmp_path, bases, untruncated, reference):
+    """17 significant digits: the imported arrays are our own, and the run equal to 1e-10
+    (measured: 0, bit for bit)."""
+    mf.write_csv(tmp_path / "A", bases["A"])
+    back = mf.read(tmp_path / "A")
+    for key in ("freq", "phi_girder_uz", "phi_girder_ry", "phi_rail_uz", "phi_rail_ry",
+                "spring_delta", "x_girder", "x_rail", "y_lines", "output_x", "length"):  # fmt: skip
+        assert np.array_equal(back[key], bases["A"][key]), key
+    run = run_case(back, CASE, untruncated, "A_100_csv")[0]
+    for key in CHANNELS:
+        assert peak_relative(reference[key], run[key]) <= 1e-10, key
+
+
+def test_a_basis_through_uff_drives_the_run_to_its_six_digits(
+    tmp_path, bases, untruncated, reference
+):
+    """UFF 55 stores 6 significant digits (E13.5), so the target of 1e-10 is out of the
+    format's reach: every shape value comes back within 5e-6 of itself (half a unit in its
+    sixth digit), and the run within 2e-4 of each
+    channel's peak fluctuation (measured 8.7e-5 on the F-rail acceleration, 7e-6 on the force:
+    rounding of 66 modes adds up in the 80 Hz content)."""
+    mf.write_uff(tmp_path / "A.uff", bases["A"])
+    b = bases["A"]
+    back = mf.read(tmp_path / "A.uff", {"line": 0, "x": float(b["output_x"])}, float(b["length"]))
+    assert np.allclose(back["freq"], b["freq"], rtol=5e-6, atol=0)
+    for key in ("phi_girder_uz", "phi_girder_ry", "phi_rail_uz", "phi_rail_ry"):
+        assert np.all(np.abs(back[key] - b[key]) <= 5.0001e-6 * np.abs(b[key])), key
+    run = run_case(back, CASE, untruncated, "A_100_uff")[0]
+    for key in CHANNELS[:-1]:
+        assert peak_relative(reference[key], run[key]) <= 2e-4, key
+
+
+def _bundle(tmp_path, basis):
+    folder = tmp_path / "bad"
+    mf.write_csv(folder, basis)
+    return folder
+
+
+@pytest.mark.parametrize(
+    "table, change, says",
+    [
+        ("nodes.csv", lambda t: t[~((t["line"] == "girder") & (t["track"] == 0))],
+         "no girder line 0"),
+        ("nodes.csv", lambda t: t.rename(columns={"x [m]": "x [mm]"}),
+         "column 'x' is in 'mm', expected 'm'"),
+        ("shapes.csv", lambda t: t.rename(columns={"uz [m/kg^0.5]": "uz [m]"}),
+         "column 'uz' is in 'm', expected 'm/kg^0.5'"),
+        ("modes.csv", lambda t: t.assign(**{"modal_mass [kg]": 2.0}),
+         "mode 1 has a modal mass of 2 kg, not 1: the shapes must be mass-normalised"),
+        ("modes.csv", lambda t: t.assign(**{"freq [Hz]": t["freq [Hz]"][::-1].to_numpy()}),
+         "frequencies must be positive and ascending"),
+        ("shapes.csv", lambda t: t.iloc[:-1], "a node has no shape value for every mode"),
+        ("springs.csv", lambda t: t.assign(lower=99999), "spring node(s) [99999]"),
+    ],
+)  # fmt: skip
+def test_a_basis_the_run_cannot_use_is_refused_with_the_reason(
+    tmp_path, bases, table, change, says
+):
+    folder = _bundle(tmp_path, bases["A"])
+    path = folder / table
+    change(pd.read_csv(path)).to_csv(path, index=False)
+    with pytest.raises(mf.BasisFileError, match=None) as e:
+        mf.read(folder)
+    assert says in str(e.value)
+
+
+def test_a_uff_basis_in_millimetres_is_refused(tmp_path, bases):
+    path = tmp_path / "A.uff"
+    mf.write_uff(path, bases["A"])
+    text = path.read_text().splitlines()
+    i = next(k for k, line in enumerate(text) if line.split() == ["164"])
+    text[i + 2] = text[i + 2].replace("1.0000000000000000D+00", "1.0000000000000000D+03", 1)
+    path.write_text("\n".join(text) + "\n")  # dataset 164: 1000 file length units per metre
+    with pytest.raises(mf.BasisFileError, match="length unit of 0.001 m"):
+        mf.read(path)
+
+
+def test_an_imported_basis_refuses_the_static_correction(tmp_path, bases, sections):
+    """It has no static flexibility (that needs the stiffness matrix): modal.truncation:
+    static is refused naming the key, not run without the correction."""
+    mf.write_csv(tmp_path / "A", bases["A"])
+    with pytest.raises(ValueError, match="modal.truncation: static needs"):
+        run_case(mf.read(tmp_path / "A"), CASE, sections, "A_100_csv")
