@@ -133,6 +133,17 @@ def scratch(path: Path) -> Path:
     return path
 
 
+def cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
+    """``maglev-bridge ARGS`` as a user runs it (``python -m maglev_bridge``)."""
+    return subprocess.run(
+        [sys.executable, "-m", "maglev_bridge", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+
+
 def snakemake_in(workdir: Path, *args: str, cores: int = 2) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "snakemake", "--cores", str(cores), *args],

@@ -4,26 +4,16 @@ results; and the histories export read back by the same UFF library."""
 
 import json
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
 
+from conftest import cli
 from maglev_bridge.pipeline import io
 
 ROOT = Path(__file__).resolve().parents[2]
-
-
-def cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "maglev_bridge", *args],
-        cwd=cwd,
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
 
 
 def test_run_makes_the_dag_s_histories_and_metrics(tmp_path, comparison):

@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from conftest import cli
 from maglev_bridge.interaction.runner import run_case
 from maglev_bridge.pipeline import modal_files as mf
 
@@ -116,3 +117,84 @@ def test_an_imported_basis_refuses_the_static_correction(tmp_path, bases, sectio
     mf.write_csv(tmp_path / "A", bases["A"])
     with pytest.raises(ValueError, match="modal.truncation: static needs"):
         run_case(mf.read(tmp_path / "A"), CASE, sections, "A_100_csv")
+
+
+def _imported_config(tmp_path, basis_path, truncation="none"):
+    overlay = tmp_path / "imported.yaml"
+    overlay.write_text(
+        f"modal: {{truncation: {truncation}}}\n"
+        "models:\n"
+        f"  A_ext: {{basis: {basis_path}, output: {{line: 0, x: 12.5}}, length: 25.0, "
+        "track: f_rail}\n"
+        "cases:\n"
+        "  A_ext_100: {model: A_ext, speed_kmh: 100.0}\n"
+    )
+    return overlay
+
+
+def test_a_model_entry_naming_an_imported_basis_runs_like_the_model_it_came_from(tmp_path, bases):
+    """models.A_ext.basis names model A's basis exported to CSV: `maglev-bridge run A_ext_100`
+    gives the histories of A_100 on the same config (truncation none), bit for bit."""
+    from maglev_bridge.pipeline import io
+
+    mf.write_csv(tmp_path / "A_basis", bases["A"])
+    overlay = _imported_config(tmp_path, tmp_path / "A_basis")
+    for case in ("A_ext_100", "A_100"):
+        done = cli("run", case, "--config", str(overlay), "--out", str(tmp_path / f"{case}.npz"))
+        assert done.returncode == 0, done.stderr[-2000:]
+    ours, _ = io.load_npz(tmp_path / "A_100.npz")
+    imported, meta = io.load_npz(tmp_path / "A_ext_100.npz")
+    assert all(np.array_equal(ours[k], imported[k]) for k in ours)
+    assert meta["model"] == "A_ext"
+
+
+@pytest.mark.parametrize(
+    "entry, says",
+    [
+        ("{basis: nowhere, output: {line: 0, x: 12.5}, length: 25.0, track: f_rail}",
+         "config key 'models.A_ext.basis': 'nowhere' does not exist"),
+        ("{basis: BASIS, track: f_rail}",
+         "config key 'models.A_ext': an imported basis needs ['output', 'length']"),
+        ("{structure: twin_box_25, basis: BASIS, track: f_rail}",
+         "['basis'] belong to an imported basis, not to a structure entry"),
+        ("{track: f_rail}", "needs 'structure' (an entry of structures) or 'basis' (a file)"),
+    ],
+)  # fmt: skip
+def test_a_bad_imported_model_entry_is_refused_naming_its_key(tmp_path, bases, entry, says):
+
+    mf.write_csv(tmp_path / "A_basis", bases["A"])
+    overlay = tmp_path / "bad.yaml"
+    overlay.write_text(f"models:\n  A_ext: {entry.replace('BASIS', str(tmp_path / 'A_basis'))}\n")
+    done = cli("list", "--config", str(overlay))
+    assert done.returncode == 2 and says in done.stderr, done.stderr[-2000:]
+
+
+def test_the_static_correction_on_an_imported_basis_is_refused_before_any_job(tmp_path, bases):
+
+    mf.write_csv(tmp_path / "A_basis", bases["A"])
+    overlay = _imported_config(tmp_path, tmp_path / "A_basis", truncation="static")
+    done = cli("run", "A_ext_100", "--config", str(overlay))
+    assert done.returncode == 2
+    assert "config key 'modal.truncation': static needs the static flexibility" in done.stderr
+
+
+def test_an_edited_imported_basis_reruns_its_modes(tmp_path, bases):
+    """The basis files are inputs of rule modal: a run makes results/modal/A_ext.npz, an
+    edited modes.csv schedules that job again (and what follows), an untouched one nothing."""
+    from conftest import scratch, snakemake_in
+
+    work = scratch(tmp_path / "work")
+    mf.write_csv(work / "A_basis", bases["A"])
+    overlay = _imported_config(work, "A_basis")
+    args = ["results/modal/A_ext.npz", "--configfile", str(overlay)]
+    done = snakemake_in(work, *args)
+    assert done.returncode == 0, done.stderr[-3000:]
+    planned = snakemake_in(work, "-n", *args)
+    assert "Nothing to be done" in planned.stdout + planned.stderr
+    modes = work / "A_basis" / "modes.csv"
+    table = pd.read_csv(modes)
+    table.loc[0, "freq [Hz]"] *= 1.01
+    table.to_csv(modes, index=False, float_format="%.17g")
+    planned = snakemake_in(work, "-n", *args)
+    assert "Modal extraction of model A_ext" in planned.stdout
+    assert "A_basis/modes.csv" in planned.stdout

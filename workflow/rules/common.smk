@@ -163,7 +163,8 @@ def built_from(models):
     """The ``models`` and ``structures`` entries that build ``models`` (and no other)."""
     entries = {m: config["models"][m] for m in models}
     return {"models": entries,
-            "structures": {e["structure"]: config["structures"][e["structure"]] for e in entries.values()}}
+            "structures": {e["structure"]: config["structures"][e["structure"]]
+                           for e in entries.values() if "structure" in e}}
 
 
 def study_models(study):
@@ -181,6 +182,16 @@ def study_targets():
 def model_sections(wildcards):
     """All that shapes a model variant's modal basis (``pipeline.cases.modal_sections``)."""
     return modal_sections(config, VARIANTS, wildcards.model)
+
+
+def imported_files(wildcards):
+    """The files of an imported modal basis (a UFF file, or a CSV folder's tables) that a
+    variant's modes are read from: inputs, so an edited file reruns its modes. None else."""
+    entry = config["models"][VARIANTS[wildcards.model]["base"]]
+    if "basis" not in entry:
+        return []
+    path = Path(entry["basis"])
+    return sorted(str(f) for f in path.iterdir() if f.is_file()) if path.is_dir() else [str(path)]
 
 
 def case_params(wildcards):

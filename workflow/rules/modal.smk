@@ -6,6 +6,7 @@ rule modal:
         "Modal extraction of model {wildcards.model}"
     input:
         code=code("modal"),
+        imported=imported_files,
     output:
         npz="results/modal/{model}.npz",
         csv="results/tables/modes_{model}.csv",

@@ -82,17 +82,20 @@ properties:
 
   models:
     type: object
-    description: "a model: a structure entry and its track option"
+    description: "a model: a structure entry and its track option, or a modal basis from another FE program (docs/modal-basis.md)"
     minProperties: 1
     propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9]*(_[A-Za-z][A-Za-z0-9]*)*$"}
     additionalProperties:
       type: object
       additionalProperties: false
-      required: [structure, track]
+      required: [track]  # and structure, or basis with output and length (pipeline.config)
       properties:
         structure: {type: string, description: "an entry of structures"}
         track: {enum: [f_rail, none], description: "f_rail: the F-rail of section track on every girder line; none: the magnets act on the girder"}
         extra_dead_load: {type: number, minimum: 0, maximum: 5000, description: "non-structural mass on each girder [kg/m] (model B: the F-rail's)"}
+        basis: {type: string, minLength: 1, description: "an imported modal basis: a CSV folder or a .uff/.unv file, relative to the working directory (docs/modal-basis.md)"}
+        output: {type: object, additionalProperties: false, required: [line, x], properties: {line: {type: integer, minimum: 0}, x: {type: number, minimum: 0}}, description: "the imported basis' output point: girder line and x [m]"}
+        length: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "length the train crosses from x = 0 [m] (imported basis)"}
 
   bridge:
     type: object

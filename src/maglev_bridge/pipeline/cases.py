@@ -202,7 +202,10 @@ def structure_length(config: dict[str, Any], variants: dict[str, dict], name: st
     """Length [m] of the structure a variant's train crosses."""
     from ..structure import bridge
 
-    return bridge.structure_length(variant_model(config, variants, name)["structure"])
+    built = variant_model(config, variants, name)
+    if bridge.imported(built["model"]):
+        return float(built["model"]["length"])
+    return bridge.structure_length(built["structure"])
 
 
 def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict) -> dict:

@@ -1,8 +1,8 @@
 """The command line, ``maglev-bridge`` (README "Command line"): one coupled run in this process,
-what the config builds, a result file's contents, the paper-against-ours table, histories out,
-and the whole DAG.
+what the config builds, a result file's contents, the paper-against-ours table, histories and
+modal bases out, and the whole DAG.
 
-argparse (the standard library): six sub-commands with a few options each need nothing a
+argparse (the standard library): seven sub-commands with a few options each need nothing a
 third-party parser adds, and each command imports only what it uses, so ``list`` answers in
 about a second. A command that fails on bad input prints one line per problem, naming the key
 or the file, and exits with status 2.
@@ -148,7 +148,8 @@ def cmd_list(args: argparse.Namespace) -> int:
     print("structures:", ", ".join(config["structures"]))
     print("models:")
     for name, m in config["models"].items():
-        print(f"  {name:<12} structure {m['structure']}, track {m['track']}")
+        built = f"structure {m['structure']}" if "structure" in m else f"basis {m['basis']}"
+        print(f"  {name:<12} {built}, track {m['track']}")
     print("variants:", ", ".join(v for v in variants if v not in config["models"]) or "-")
     print("cases:")
     for name, c in cases.items():
@@ -281,6 +282,39 @@ def cmd_export(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_export_basis(args: argparse.Namespace) -> int:
+    from . import io
+    from .modal_files import write_csv, write_uff
+
+    source = Path(args.model)
+    if source.suffix != ".npz":
+        source = next(
+            (
+                b / "results" / "modal" / f"{args.model}.npz"
+                for b in (Path.cwd(), ROOT)
+                if (b / "results" / "modal" / f"{args.model}.npz").is_file()
+            ),
+            source,
+        )
+    if not source.is_file():
+        raise UsageError(
+            f"no basis of model {args.model!r} (results/modal/{args.model}.npz): "
+            f"make it with `maglev-bridge reproduce results/modal/{args.model}.npz`"
+        )
+    basis, meta = io.load_npz(source)
+    if "nodes_girder" not in basis:
+        raise UsageError(f"{source}: a basis of an older version (no line nodes): remake it")
+    out = Path(
+        args.out
+        or Path("results")
+        / "export"
+        / (f"{meta['model']}_basis" + (".uff" if args.format == "uff" else ""))
+    )
+    (write_uff if args.format == "uff" else write_csv)(out, basis)
+    print(f"wrote {out}: {len(basis['freq'])} modes of model {meta['model']} from {source}")
+    return 0
+
+
 def cmd_reproduce(args: argparse.Namespace) -> int:
     command = [sys.executable, "-m", "snakemake", "--cores", str(args.cores), *args.targets]
     if args.dry_run:
@@ -327,6 +361,11 @@ def parser() -> argparse.ArgumentParser:
                    "numbers from the nose (1,2) or all (default 1)")  # fmt: skip
     s.add_argument("--out", help="file to write (default results/export/CASE.uff or .csv)")
     s.set_defaults(func=cmd_export)
+    s = sub.add_parser("export-basis", help="a modal basis as a CSV folder or a UFF file")
+    s.add_argument("model", help="a model variant (its results/modal npz) or an npz path")
+    s.add_argument("--format", choices=("csv", "uff"), default="csv")
+    s.add_argument("--out", help="folder or file (default results/export/MODEL_basis[.uff])")
+    s.set_defaults(func=cmd_export_basis)
     s = sub.add_parser("reproduce", help="the DAG (snakemake), all targets unless named")
     s.add_argument("targets", nargs="*", help="files to make (default: everything)")
     s.add_argument("--cores", type=int, default=2)
@@ -344,6 +383,13 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except (UsageError, ConfigError) as e:
+        print(f"maglev-bridge {args.command}: {e}", file=sys.stderr)
+        return 2
+    except ValueError as e:  # a modal basis file the run cannot use
+        from .modal_files import BasisFileError
+
+        if not isinstance(e, BasisFileError):
+            raise
         print(f"maglev-bridge {args.command}: {e}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # the reader (``| head``) has what it wanted

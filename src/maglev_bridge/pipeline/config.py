@@ -129,12 +129,7 @@ def _model_references(config: dict[str, Any]) -> list[str]:
     """Every model's structure must be an entry of ``structures``, every variant's base and
     every study's model an entry of ``models`` (the track-parameter study's with the F-rail)."""
     models, structures = config["models"], config["structures"]
-    bad = [
-        f"config key 'models.{m}.structure': {e['structure']!r} is not an entry of "
-        f"structures (known: {sorted(structures)})"
-        for m, e in models.items()
-        if e["structure"] not in structures
-    ]
+    bad = [msg for m, e in models.items() for msg in _model_entry_messages(m, e, structures)]
     bad += [
         f"config key 'variants.{v}.base': {e['base']!r} is not an entry of models "
         f"(known: {sorted(models)})"
@@ -158,6 +153,36 @@ def _model_references(config: dict[str, Any]) -> list[str]:
             "(models.<name>.track: none)"
         )
     return bad
+
+
+IMPORTED = ("basis", "output", "length")  # the keys of a model built from an imported basis
+
+
+def _model_entry_messages(name: str, entry: dict[str, Any], structures: dict) -> list[str]:
+    """A model is built from a structure (``structure``, an entry of ``structures``) or read
+    from an imported basis (``basis``, an existing CSV folder or UFF file, with ``output`` and
+    ``length``), not both."""
+    key = f"config key 'models.{name}"
+    if "structure" in entry:
+        extra = [k for k in IMPORTED if k in entry]
+        if extra:
+            return [f"{key}': {extra} belong to an imported basis, not to a structure entry"]
+        if entry["structure"] not in structures:
+            return [f"{key}.structure': {entry['structure']!r} is not an entry of structures "
+                    f"(known: {sorted(structures)})"]  # fmt: skip
+        return []
+    if "basis" not in entry:
+        return [f"{key}': needs 'structure' (an entry of structures) or 'basis' (a file)"]
+    missing = [k for k in IMPORTED if k not in entry]
+    if missing:
+        return [f"{key}': an imported basis needs {missing} (its output point and the length "
+                "the train crosses are not in a UFF file)"]  # fmt: skip
+    if "extra_dead_load" in entry:
+        return [f"{key}.extra_dead_load': an imported basis has its masses already"]
+    path = Path(entry["basis"])
+    if not (path.is_dir() or path.is_file()):
+        return [f"{key}.basis': {entry['basis']!r} does not exist (a CSV folder or a UFF file)"]
+    return []
 
 
 def _references(

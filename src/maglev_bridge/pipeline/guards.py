@@ -30,7 +30,28 @@ def problems(
         + _vehicle_messages(config, variants)
         + _duplicate_messages(config, variants, cases)
         + _run_size_messages(config, variants, cases)
+        + _imported_messages(config, variants, cases)
     )
+
+
+def _imported_messages(
+    config: dict[str, Any], variants: dict[str, dict], cases: dict[str, dict]
+) -> list[str]:
+    """A case on an imported basis cannot take the static correction (no static flexibility
+    in the file): ``modal.truncation: static`` is refused for it, naming the model."""
+    if config["modal"]["truncation"] != "static":
+        return []
+    models = sorted({
+        variants[c["model"]]["base"] for c in cases.values()
+        if "basis" in config["models"][variants[c["model"]]["base"]]
+        and not c.get("local_wavelengths")
+    })  # fmt: skip
+    return [
+        f"config key 'modal.truncation': static needs the static flexibility of the modes left "
+        f"out, which the imported basis of model {m} (models.{m}.basis) does not carry: set "
+        "modal.truncation: none"
+        for m in models
+    ]
 
 
 def _where(config: dict[str, Any], variant: str, section: str, key: str) -> str:
@@ -46,6 +67,8 @@ def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
     out = []
     for name in variants:
         built = variant_model(config, variants, name)
+        if "structure" not in built:  # an imported basis: its file is checked when read
+            continue
         where = f"structures.{built['model']['structure']}"
         structure, track = built["structure"], built.get("track")
         for key, text in geometry_problems(structure, track):

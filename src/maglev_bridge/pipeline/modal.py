@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from ..structure import modes
-from ..structure.bridge import build
+from ..structure.bridge import build, imported, with_track
 from ..structure.description import mesh as build_mesh
 from . import io
 from .log import log
@@ -48,7 +48,10 @@ def variant_basis(
     sections: dict[str, Any], modal_cfg: dict[str, Any], model: str
 ) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     """(basis, meta): a model variant built from its sections (``bridge.build``: model and
-    structure entries, ``bridge``, ``track``), its modes extracted to ``f_max``."""
+    structure entries, ``bridge``, ``track``), its modes extracted to ``f_max``; or, for a
+    model entry with ``basis``, the modes up to ``f_max`` of that file (``modal_files``)."""
+    if imported(sections["model"]):
+        return imported_basis(sections["model"], modal_cfg, model)
     t0 = time.perf_counter()
     structure = build(sections)
     mesh = build_mesh(structure)
@@ -84,4 +87,53 @@ def variant_basis(
         "local_energy_share": modal_cfg["local_energy_share"],
         **sections,
     }
+    return basis, meta
+
+
+PER_MODE = (
+    "freq",
+    "modal_mass",
+    "kind",
+    "wavelength",
+    "rail_share",
+    "diaphragm_share",
+    "axial_share",
+    "description",
+    "phi_girder_uz",
+    "phi_girder_ry",
+    "phi_rail_uz",
+    "phi_rail_ry",
+    "spring_delta",
+)  # arrays of a basis with modes on the last axis
+
+
+def imported_basis(
+    entry: dict[str, Any], modal_cfg: dict[str, Any], model: str
+) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    """(basis, meta) of a model entry naming an imported basis: its modes up to ``f_max``;
+    a track option that the file contradicts (``f_rail`` without rail lines or fastener
+    springs, ``none`` with rail lines) is refused."""
+    from .modal_files import BasisFileError, read
+
+    basis = read(entry["basis"], entry["output"], entry["length"])
+    has_rail = basis["phi_rail_uz"].size > 0
+    if with_track(entry) != has_rail:
+        raise BasisFileError(
+            f"config key 'models.{model}.track': {entry['track']!r}, but {entry['basis']} has "
+            f"{'rail lines' if has_rail else 'no rail line'}"
+        )
+    if has_rail and not basis["springs"].size:
+        raise BasisFileError(
+            f"{entry['basis']}: an F-rail basis needs its fastener springs (springs.csv, or the "
+            "UFF groups 'springs upper' / 'springs lower') for track.fastener_damping"
+        )
+    keep = basis["freq"] <= modal_cfg["f_max"]
+    basis = basis | {k: basis[k][..., keep] for k in PER_MODE}
+    log.info(
+        "model %s: %d imported modes <= %.0f Hz from %s; f1 = %.3f Hz",
+        model, int(keep.sum()), modal_cfg["f_max"], entry["basis"], basis["freq"][0],
+    )  # fmt: skip
+    meta = {"model": model, "element_counts": {"total": 0}, "n_nodes": len(basis["nodes"]),
+            "imported": entry["basis"], "f_max": modal_cfg["f_max"], "model_entry": entry,
+            "local_energy_share": modal_cfg["local_energy_share"]}  # fmt: skip
     return basis, meta

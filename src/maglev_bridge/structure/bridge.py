@@ -50,6 +50,12 @@ def with_track(model: dict[str, Any]) -> bool:
     return model["track"] == F_RAIL
 
 
+def imported(model: dict[str, Any]) -> bool:
+    """Whether a model entry is read from an imported modal basis (``basis``) rather than
+    built from a structure entry."""
+    return "basis" in model
+
+
 def read_sections(model: dict[str, Any]) -> tuple[str, ...]:
     """The config sections ``describe`` reads for a model entry (besides its structure)."""
     return ("bridge", "track") if with_track(model) else ("bridge",)
@@ -399,6 +405,8 @@ def model_sections(config: dict[str, Any], model: str) -> dict[str, Any]:
             f"model {model!r} is not an entry of models (known: {sorted(config['models'])})"
         )
     entry = config["models"][model]
+    if imported(entry):  # its modes come from its file: no section shapes them
+        return {"model": entry}
     return {"model": entry, "structure": config["structures"][entry["structure"]]} | {
         key: config[key] for key in read_sections(entry)
     }
@@ -408,6 +416,8 @@ def modal_inputs(sections: dict[str, Any]) -> dict[str, Any]:
     """What of ``model_sections`` shapes the modes: all of it but the Rayleigh damping and
     the fastener dashpots (they enter the coupled run, tests/physics/test_modal.py)."""
     out = dict(sections)
+    if "bridge" not in out:  # an imported basis
+        return out
     out["bridge"] = {k: v for k, v in out["bridge"].items() if k != "damping"}
     if "track" in out:
         out["track"] = {k: v for k, v in out["track"].items() if k != "fastener_damping"}
