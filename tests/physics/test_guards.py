@@ -175,7 +175,7 @@ BAD = {
     ),
     "gains below the levitation stiffness": (
         "controller: {kp: 3000.0}",
-        "config key 'controller': controller.kp = 3000.0 A/m must exceed i0/c0 = 3185 A/m",
+        "config key 'controller.kp': controller.kp = 3000.0 A/m must exceed i0/c0 = 3185 A/m",
     ),
     "variant with an integral gain too high": (
         "variants: {A_ki: {base: A, controller: {ki: 1.0e+5}}}",
@@ -190,6 +190,66 @@ BAD = {
         "cases: {A_0: {model: A, speed_kmh: 0.5}}",
         "config key 'cases.A_0.speed_kmh': 0.5 is less than the minimum of 1",
     ),
+    "identified magnet length outside its range": (
+        "identification: {identified: {magnet_length: 0}}",
+        "config key 'identification.identified.magnet_length': 0 is not a number within its "
+        "unknown's range (allowed range [0.7, 0.8]",
+    ),
+    "identified observer as a word": (
+        "identification: {identified: {observer_omega: fast}}",
+        "config key 'identification.identified.observer_omega': 'fast' is not a number",
+    ),
+    "identified load model not a choice": (
+        "identification: {identified: {load_model: smeared}}",
+        "config key 'identification.identified.load_model': 'smeared' is not one of "
+        "['point', 'spread']",
+    ),
+    "magnets longer than a module": (
+        "train: {l_s: 0.9}",
+        "config key 'train.l_s': 4 magnets of 0.9 m exceed the module pitch 3.2 m",
+    ),
+    "one low-pass cut-off": (
+        "metrics: {lowpass: [20.0]}",
+        "config key 'metrics.lowpass': [20.0] is too short",
+    ),
+    "three low-pass cut-offs": (
+        "metrics: {lowpass: [20.0, 80.0, 100.0]}",
+        "config key 'metrics.lowpass': [20.0, 80.0, 100.0] is too long",
+    ),
+    "low-pass cut-offs reversed": (
+        "metrics: {lowpass: [80.0, 20.0]}",
+        "config key 'metrics.lowpass': [80.0, 20.0] must ascend",
+    ),
+    "a band reversed": (
+        "metrics: {force_bands: {local: [75.0, 55.0]}}",
+        "config key 'metrics.force_bands.local': [75.0, 55.0] must ascend",
+    ),
+    "gap limits reversed": (
+        "simulation: {gap_limits: [0.016, 0.002]}",
+        "config key 'simulation.gap_limits': [0.016, 0.002] must ascend",
+    ),
+    "rated gap outside the gap limits": (
+        "variants: {A_c0: {base: A, electromagnet: {c0: 0.02}}}",
+        "config key 'variants.A_c0.electromagnet.c0': the rated gap 0.02 m lies outside "
+        "simulation.gap_limits",
+    ),
+    "a case name stating another speed": (
+        "cases: {A_100: {model: A, speed_kmh: 120.0}}",
+        "config key 'cases.A_100.speed_kmh': 120 km/h, but the name states 100 km/h",
+    ),
+    "a case cut-off above the basis": (
+        "cases: {A_100_f200: {model: A, speed_kmh: 100.0, f_max: 200.0}}",
+        "config key 'cases.A_100_f200.f_max': 200 Hz is above the basis cut-off "
+        "modal.f_max = 150 Hz",
+    ),
+    "two diaphragms at one position": (
+        "structures: {twin_box_25: {diaphragm_x: [0.0, 0.0, 25.0]}}",
+        "config key 'structures.twin_box_25.diaphragm_x': [0.0] appear twice",
+    ),
+    "a modal cut-off below the 80 Hz rows": (
+        "modal: {f_max: 10.0}",
+        "config key 'modal.f_max': 10 Hz is below the 80 Hz low-pass cut-off",
+    ),
     "1 km/h with a small memory limit": (
         "simulation: {memory_limit: 1.0e+9}\ncases: {A_1: {model: A, speed_kmh: 1.0}}",
         "config key 'cases.A_1': its histories need at least 3.",
@@ -203,6 +263,16 @@ def test_bad_config_is_refused_naming_the_key(base, name):
     with pytest.raises(cfg.ConfigError) as err:
         cfg.validate(merge(base, yaml.safe_load(text)))
     assert message in str(err.value)
+
+
+def test_the_message_a_user_needs_comes_first(base):
+    """A coarse dt is refused for the runs first, then for the identification's observer range
+    that it also cuts (12 lines the user did not edit)."""
+    with pytest.raises(cfg.ConfigError) as err:
+        cfg.validate(merge(base, {"simulation": {"dt": 0.002}}))
+    lines = str(err.value).splitlines()
+    assert lines[1].strip().startswith("config key 'simulation.dt'")
+    assert any("identification.unknowns" in line for line in lines[2:])
 
 
 def test_a_fine_structure_passes(base):

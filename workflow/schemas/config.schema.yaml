@@ -276,7 +276,7 @@ properties:
     $defs:
       band: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1000}}
     properties:
-      lowpass: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0, maximum: 1000}, description: "low-pass cut-offs of the accelerations [Hz]"}
+      lowpass: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1000}, description: "the two low-pass cut-offs of the accelerations, [low, high] [Hz]"}
       spectrum_resolution: {type: number, exclusiveMinimum: 0, maximum: 1, description: "zero-padded spectral line spacing [Hz]"}
       side_band_width: {type: number, exclusiveMinimum: 0, maximum: 100, description: "width of the neighbouring bands of a peak [Hz]"}
       prominence: {type: number, minimum: 1, maximum: 100, description: "height over the neighbourhood median that makes a peak distinct [-]"}

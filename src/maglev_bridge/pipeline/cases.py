@@ -145,7 +145,7 @@ def identified_cases(
     spec = unknowns(config["identification"]["unknowns"])
     full = apply(config, config["identification"]["identified"], spec)
     sections = {key: full[key] for key in VARIANT_SECTIONS}
-    names = paper_case_names(config)
+    names = [n for n in paper_case_names(config) if n in cases]  # the rest: config._references
     models = dict.fromkeys(cases[name]["model"] for name in names)
     variants = {f"{m}_{IDENTIFIED}": {"base": m} | copy.deepcopy(sections) for m in models}
     out = {}

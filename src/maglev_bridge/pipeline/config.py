@@ -98,14 +98,18 @@ def variant_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) -
 
 def validate(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> dict[str, Any]:
     """Raise ``ConfigError`` listing every schema violation (base sections, then the sections
-    of every model variant), then every bad identification entry and UQ setting, then every
-    problem of the expanded cases and variants (``_case_messages``); return the config
+    of every model variant) or else every problem of the expanded cases and variants
+    (``_case_messages``), then every bad identification entry and UQ setting (a time step
+    that the runs refuse comes first, then what it means for the identification's ranges); the
+    cases are not expanded while the identified set itself is bad. Return the config
     unchanged."""
     from .guards import identification_messages, uq_messages
 
     messages = schema_messages(config, schema_path) or variant_messages(config, schema_path)
-    messages = messages or identification_messages(config, schema_path) or uq_messages(config)
-    messages = messages or _case_messages(config)
+    if not messages:
+        later = identification_messages(config, schema_path) + uq_messages(config)
+        bad_set = any("'identification.identified." in m for m in later)
+        messages = ([] if bad_set else _case_messages(config)) + later
     if messages:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(messages))
     return config
@@ -139,11 +143,11 @@ def _model_references(config: dict[str, Any]) -> list[str]:
     known = {**models, **config.get("variants", {})}  # a study may run a model or a variant
     for study, spec in config.get("studies", {}).items():
         for key, value in spec.items():
-            if key in ("model", "models"):
+            if key in ("model", "models", "reference"):
                 bad += [
                     f"config key 'studies.{study}.{key}': {m!r} is not an entry of models or "
                     f"variants (known: {sorted(known)})"
-                    for m in ([value] if key == "model" else value)
+                    for m in ([value] if key != "models" else value)
                     if m not in known
                 ]
     tp = config.get("studies", {}).get("track_parameters")

@@ -24,11 +24,19 @@ from .config import SCHEMA, schema_messages
 def problems(
     config: dict[str, Any], variants: dict[str, dict], cases: dict[str, dict]
 ) -> list[str]:
-    """Every problem of the expanded variants and cases (see the module docstring)."""
-    return (
-        _geometry_messages(config, variants)
-        + _vehicle_messages(config, variants)
+    """Every problem of the expanded variants and cases (see the module docstring); the run
+    sizes only once every variant's structure and train build."""
+    built = _geometry_messages(config, variants) + _vehicle_messages(config, variants)
+    first = (
+        _ordering_messages(config, variants)
+        + _case_name_messages(config, cases)
+        + built
         + _duplicate_messages(config, variants, cases)
+    )
+    if built:  # a structure or a train that does not build has no run size
+        return list(dict.fromkeys(first))
+    return (
+        first
         + _run_size_messages(config, variants, cases)
         + _imported_messages(config, variants, cases)
     )
@@ -52,6 +60,113 @@ def _imported_messages(
         "modal.truncation: none"
         for m in models
     ]
+
+
+def _ordering_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
+    """Cross-field rules the schema cannot state, each naming its key: the two low-pass
+    cut-offs, every spectrum band and the gap limits ascending; the rated gap within the gap
+    limits (for every variant's ``electromagnet.c0``); the modal cut-off at or above the
+    highest low-pass cut-off (the 80 Hz rows need the modes below it); positions on a span
+    (diaphragms, bearings) unique."""
+    out = []
+    low, high = config["metrics"]["lowpass"]
+    if not low < high:
+        out.append(f"config key 'metrics.lowpass': [{low}, {high}] must ascend ([low, high] Hz)")
+    for group in ("acc_bands", "force_bands"):
+        for name, (lo, hi) in config["metrics"][group].items():
+            if not lo < hi:
+                out.append(f"config key 'metrics.{group}.{name}': [{lo}, {hi}] must ascend")
+    pairs = {"irregularity.wavelengths": config.get("irregularity", {}).get("wavelengths")}
+    pairs |= {f"studies.{n}.physical_range": st.get("physical_range")
+              for n, st in config.get("studies", {}).items()}  # fmt: skip
+    for key, pair in pairs.items():
+        if pair is not None and not pair[0] < pair[1]:
+            out.append(f"config key '{key}': {pair} must ascend ([low, high])")
+    beta, gamma = config["simulation"]["newmark"]["beta"], config["simulation"]["newmark"]["gamma"]
+    if 2 * beta < gamma:
+        out.append(
+            f"config key 'simulation.newmark.beta': {beta} with gamma {gamma} is only "
+            "conditionally stable; the time-step guard assumes an unconditionally stable "
+            f"Newmark scheme, 2 beta >= gamma (allowed range [{gamma / 2:g}, 0.5])"
+        )
+    g_lo, g_hi = config["simulation"]["gap_limits"]
+    if not g_lo < g_hi:
+        out.append(f"config key 'simulation.gap_limits': [{g_lo}, {g_hi}] must ascend")
+    else:
+        for name in variants:
+            c0 = variant_sections(config, variants, name)["electromagnet"]["c0"]
+            if not g_lo < c0 < g_hi:
+                key = _where(config, name, "electromagnet", "c0")
+                out.append(f"config key '{key}': the rated gap {c0} m lies outside "
+                           f"simulation.gap_limits [{g_lo}, {g_hi}] m")  # fmt: skip
+    f_max = config["modal"]["f_max"]
+    if f_max < high:
+        out.append(
+            f"config key 'modal.f_max': {f_max:g} Hz is below the {high:g} Hz low-pass cut-off "
+            f"(metrics.lowpass): the 80 Hz rows and Table 2's local modes need the modes up to "
+            f"it (allowed range [{high:g}, 1000])"
+        )
+    for name, st in config["structures"].items():
+        for key in ("diaphragm_x", "bearings_x"):
+            xs = st.get(key, [])
+            if len(set(xs)) < len(xs):
+                twice = sorted({x for x in xs if xs.count(x) > 1})
+                out.append(f"config key 'structures.{name}.{key}': {twice} appear twice "
+                           "(positions must be unique)")  # fmt: skip
+    out += _wavelength_messages(config, variants)
+    return list(dict.fromkeys(out))
+
+
+def _wavelength_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
+    """A local-mode wavelength must fit the structure it is a mode of (the paper's model A for
+    the tables and figures, the case's model for a case): longer, the nearest mode is not a
+    local one and would be reported as if it were."""
+    from ..catalogue import PAPER
+
+    out = []
+    paper_model = PAPER.track
+    keys = {f"modal.{k}": config["modal"][k] for k in ("table2_wavelengths", "fig13_wavelengths")}
+    keys |= {f"paper.{k}": config["paper"][k] for k in ("local_wavelengths", "fig14_wavelengths")}
+    checks = [(k, v, paper_model) for k, v in keys.items() if paper_model in variants]
+    checks += [(f"cases.{n}.local_wavelengths", c["local_wavelengths"], c["model"])
+               for n, c in config.get("cases", {}).items()
+               if c.get("local_wavelengths") and c["model"] in variants]  # fmt: skip
+    for key, values, model in checks:
+        length = structure_length(config, variants, model)
+        long = [w for w in values if w > length]
+        if long:
+            out.append(f"config key '{key}': {long} m exceed the {length:g} m structure of "
+                       f"model {model} (a local mode is shorter than its structure)")  # fmt: skip
+    return out
+
+
+def _case_name_messages(config: dict[str, Any], cases: dict[str, dict]) -> list[str]:
+    """A configured case whose name states a speed (``<model>_<speed_kmh>[_...]``) runs at
+    that speed, and a case's own ``f_max`` lies within the basis' (``modal.f_max``): the
+    paper and the tables read a case by its name, and a case cannot keep modes the basis
+    does not have."""
+    out = []
+    for name, case in config.get("cases", {}).items():
+        model = case["model"]
+        rest = name[len(model) + 1 :].split("_")[0] if name.startswith(f"{model}_") else ""
+        try:
+            stated = float(rest)
+        except ValueError:
+            stated = None
+        if stated is not None and stated != case["speed_kmh"]:
+            out.append(
+                f"config key 'cases.{name}.speed_kmh': {case['speed_kmh']:g} km/h, but the "
+                f"name states {stated:g} km/h (<model>_<speed_kmh>[_...]): rename the case or "
+                "fix its speed"
+            )
+    f_max = config["modal"]["f_max"]
+    for name, case in cases.items():
+        if case.get("f_max", 0.0) > f_max:
+            out.append(
+                f"config key 'cases.{name}.f_max': {case['f_max']:g} Hz is above the basis "
+                f"cut-off modal.f_max = {f_max:g} Hz (allowed range [10, {f_max:g}])"
+            )
+    return out
 
 
 def _where(config: dict[str, Any], variant: str, section: str, key: str) -> str:
@@ -169,8 +284,14 @@ def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list
         try:
             train = build_train(s["train"])
             ctrl = build_controller(s["electromagnet"], s["controller"], train.static_force)
-        except ValueError as e:
-            out.append(f"config key '{where}': {e}")
+        except ValueError as e:  # the message starts with the key it is about
+            section, _, rest = str(e).partition(".")
+            key, _, text = rest.partition(":")
+            if section in s and key.split()[0] in s[section]:
+                where = _where(config, name, section, key.split()[0])
+                out.append(f"config key '{where}': {str(e).partition(':')[2].strip() or e}")
+            else:
+                out.append(f"config key '{where}': {e}")
             continue
         p = coupled_poles(train, ctrl)
         if not p.stable:
@@ -220,11 +341,21 @@ def identification_messages(config: dict[str, Any], schema_path: Any = None) -> 
         for row in ident["fit"]
         if row not in known
     ]
-    for name in ident.get("identified", {}):
-        if name not in ident["unknowns"]:
+    for name, value in ident.get("identified", {}).items():
+        where = f"config key 'identification.identified.{name}'"
+        u = ident["unknowns"].get(name)
+        if u is None:
+            problems.append(f"{where}: not an unknown (known: {sorted(ident['unknowns'])})")
+        elif "choices" in u and value not in u["choices"]:
+            problems.append(f"{where}: {value!r} is not one of {u['choices']}")
+        elif "range" in u and not (
+            isinstance(value, int | float) and not isinstance(value, bool)
+            and u["range"][0] <= value <= u["range"][1]
+        ):  # fmt: skip
+            lo, hi = u["range"]
             problems.append(
-                f"config key 'identification.identified.{name}': not an unknown "
-                f"(known: {sorted(ident['unknowns'])})"
+                f"{where}: {value!r} is not a number within its unknown's range (allowed "
+                f"range [{lo}, {hi}], identification.unknowns.{name}.range)"
             )
     return problems
 
