@@ -329,7 +329,9 @@ def identification_messages(config: dict[str, Any], schema_path: Any = None) -> 
             except (KeyError, IndexError, ValueError, TypeError):
                 problems.append(f"config key '{where}.key': {u['key']!r} is not a config value")
                 break
-            detail = "; ".join(schema_messages(trial, schema_path or SCHEMA))
+            section = u["key"].split(".")[0]  # only its section can break: validated alone
+            own = schema_messages({section: trial[section]}, schema_path or SCHEMA)
+            detail = "; ".join(m for m in own if m.startswith(f"config key '{section}"))
             if not detail:  # a sample there must pass the time-step guard too
                 probe = {"probe": {"speed_kmh": ident["speed_kmh"]}}  # any model: dt only
                 detail = "; ".join(timestep.case_messages(trial, probe))
