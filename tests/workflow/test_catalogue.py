@@ -16,8 +16,12 @@ from maglev_bridge.report.registry import FIGURES
 
 ROOT = Path(__file__).resolve().parents[2]
 MODEL_NAMES = set(catalogue.PAPER)
-# a string equal to a model name that is not one: the girder section's area, bridge.girder.A
-NOT_A_MODEL = {("src/maglev_bridge/structure/bridge.py", "girder_section")}
+# a string equal to a model name that is not one: the girder section's area, bridge.girder.A,
+# and the ampere, the unit of the magnets' current
+NOT_A_MODEL = {
+    ("src/maglev_bridge/structure/bridge.py", "girder_section"),
+    ("src/maglev_bridge/interaction/state.py", "units"),
+}
 
 
 def python_literals(path: Path, root: Path) -> list[str]:

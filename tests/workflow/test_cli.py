@@ -80,13 +80,13 @@ def test_list_names_every_case_study_and_figure(config):
 
 
 def test_show_gives_every_channel_with_its_unit_and_every_metric():
-    from maglev_bridge.interaction.state import UNITS
+    from maglev_bridge.interaction.state import units
 
     done = cli("show", "results/sim/A_100.npz")
     assert done.returncode == 0, done.stderr[-2000:]
     arrays, _ = io.load_npz(ROOT / "results/sim/A_100.npz")
     lines = {ln.split()[0]: ln for ln in done.stdout.splitlines() if ln.startswith("  ")}
-    assert all(k in lines and UNITS[k] in lines[k] for k in arrays)
+    assert all(k in lines and units()[k] in lines[k] for k in arrays)
     done = cli("show", "results/metrics/A_100.json")
     metrics = json.loads((ROOT / "results/metrics/A_100.json").read_text())
     shown = {ln.split()[0] for ln in done.stdout.splitlines()}

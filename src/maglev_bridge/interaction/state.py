@@ -131,10 +131,14 @@ class History(NamedTuple):
         return isinstance(key, str) and key in self._fields and getattr(self, key).size > 0
 
 
-UNITS = {  # of every History field, for exports and ``maglev-bridge show`` (SI; "-": a count)
-    "t": "s", "x_nose": "m", "q": "kg^0.5 m", "qdd": "kg^0.5 m/s^2", "force": "N", "gap": "m",
-    "current": "A", "body_acc": "m/s^2", "frame_acc": "m/s^2", "iterations": "-",
-    "bridge_disp": "m", "bridge_acc": "m/s^2", "rail_disp": "m", "rail_acc": "m/s^2",
-    "residual_disp": "m",
-}  # fmt: skip
+def units() -> dict[str, str]:
+    """The SI unit of every History field, for exports and ``maglev-bridge show``."""
+    return {
+        "t": "s", "x_nose": "m", "q": "kg^0.5 m", "qdd": "kg^0.5 m/s^2", "force": "N",
+        "gap": "m", "current": "A", "body_acc": "m/s^2", "frame_acc": "m/s^2",
+        "iterations": "-", "bridge_disp": "m", "bridge_acc": "m/s^2", "rail_disp": "m",
+        "rail_acc": "m/s^2", "residual_disp": "m",
+    }  # fmt: skip
+
+
 SINGLE = History._fields[2:9]  # q .. frame_acc: stored as float32 in results/sim/*.npz

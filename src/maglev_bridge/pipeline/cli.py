@@ -168,7 +168,7 @@ def cmd_list(args: argparse.Namespace) -> int:
 def _describe_npz(path: Path) -> str:
     import numpy as np
 
-    from ..interaction.state import UNITS
+    from ..interaction.state import units
     from . import io
 
     arrays, meta = io.load_npz(path)
@@ -180,7 +180,7 @@ def _describe_npz(path: Path) -> str:
         lines.append(f"  {k}: {text if len(text) <= 90 else text[:87] + '...'}")
     lines.append("channels:")
     for k, a in arrays.items():
-        unit = UNITS.get(k, "-")
+        unit = units().get(k, "-")
         lo, hi = (float(np.min(a)), float(np.max(a))) if a.size and a.dtype.kind in "fi" else (0, 0)
         lines.append(f"  {k:<14} {str(a.shape):<16} {str(a.dtype):<8} {unit:<14}"
                      f" {lo:.4g} .. {hi:.4g}")  # fmt: skip

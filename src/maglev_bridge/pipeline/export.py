@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from ..interaction.state import UNITS
+from ..interaction.state import units
 from ..vehicle.train import point_names
 
 FORMATS = ("uff58", "csv")
@@ -65,7 +65,7 @@ def channels(
         for kind in ("disp", "acc"):
             key = f"{line}_{kind}"
             if key in run:
-                out.append(Channel(key, entity, kind, UNITS[key], node, -3, run[key]))
+                out.append(Channel(key, entity, kind, units()[key], node, -3, run[key]))
     names, per = point_names(offsets, n_modules), len(offsets)
     for m in chosen:
         rows = sorted(range((m - 1) * per, m * per), key=lambda j: names[j])  # front pair first
@@ -73,13 +73,13 @@ def channels(
             node = 100 * m + int(names[j][4:])
             for kind in ("force", "gap", "current"):
                 out.append(
-                    Channel(f"{kind} {names[j]}", names[j], kind, UNITS[kind], node, 3,
+                    Channel(f"{kind} {names[j]}", names[j], kind, units()[kind], node, 3,
                             run[kind][j])
                 )  # fmt: skip
         for key in ("body_acc", "frame_acc"):
             entity = f"M{m:02d}"
             out.append(
-                Channel(f"{key} {entity}", entity, "acc", UNITS[key], 100 * m, 3, run[key][m - 1])
+                Channel(f"{key} {entity}", entity, "acc", units()[key], 100 * m, 3, run[key][m - 1])
             )
     return out
 
