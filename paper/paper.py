@@ -17,11 +17,14 @@
 # from the paper it says so, and why, in the last section.
 
 # %% tags=["remove-input"]
+import base64
+import re
 from pathlib import Path
 
+import mistune
 import pandas as pd
 import yaml
-from IPython.display import HTML, Image, Markdown, display
+from IPython.display import HTML, Markdown, display
 
 from maglev_bridge.pipeline import io
 from maglev_bridge.report.registry import FIGURES
@@ -61,19 +64,40 @@ lo, hi = REPORTED["local_band"]["value"]
 
 
 CAPTIONS = {f.stem: f.caption for f in FIGURES.values()}  # report.registry: one caption each
+SUPPLEMENT = {"Fig.": 0, "Table": 0}  # figures and tables the paper does not have: S1, S2, ...
+
+
+def numbered(label, caption):
+    """``caption`` as the paper numbers it ("Fig. 7. ..."), or the next "Fig. S1. ..." /
+    "Table S1. ..." for one the paper does not have."""
+    if re.match(rf"{label} \d+", caption):
+        return caption
+    SUPPLEMENT[label] += 1
+    return f"{label} S{SUPPLEMENT[label]}. {caption}"
 
 
 def figure(stem, extra=""):
-    """A figure with its registry caption, and ``extra`` words from this run's numbers."""
-    display(Image(filename=str(RES / "figures" / f"{stem}.png")))
-    display(Markdown(f"*{CAPTIONS[stem]}{' ' + extra if extra else ''}*"))
+    """A figure and its numbered registry caption (``extra``: words from this run's numbers),
+    one block that a page break does not split."""
+    data = base64.b64encode((RES / "figures" / f"{stem}.png").read_bytes()).decode()
+    caption = numbered("Fig.", CAPTIONS[stem] + (" " + extra if extra else ""))
+    display(HTML(f'<figure class="paper-figure"><img src="data:image/png;base64,{data}" '
+                 f'alt="{stem}"><figcaption>{inline(caption)}</figcaption></figure>'))
 
 
-def table(df):
-    """A compact left-aligned table; floats with 4 significant digits."""
-    display(HTML(df.style.format(precision=4, na_rep="").hide(axis="index").set_table_styles(
+def inline(text):
+    """Markdown of one paragraph as inline HTML (code, emphasis, links)."""
+    return mistune.html(text).strip().removeprefix("<p>").removesuffix("</p>")
+
+
+def table(df, caption):
+    """A compact left-aligned table under its numbered caption; floats with 4 significant
+    digits."""
+    styled = df.style.format(precision=4, na_rep="").hide(axis="index").set_table_styles(
         [{"selector": "td, th", "props": "text-align: left; padding: 2px 6px; "
-                                         "font-size: 0.85em"}]).to_html()))
+                                         "font-size: 0.85em"}])
+    display(HTML(f'<figure class="paper-table"><figcaption>{inline(numbered("Table", caption))}'
+                 f"</figcaption>{styled.to_html()}</figure>"))
 
 
 n_match = int((comparison["status"] == "match").sum())
@@ -169,7 +193,7 @@ if have("studies/convergence.csv"):
         "metrics against the configured run: " + "; ".join(moves) + ". The identified set's "
         "point loads are the one case a 150 Hz basis does not hold to 1 % even with the "
         "correction: they excite the F-rail's modes between 150 and 250 Hz dynamically."))
-    table(conv)
+    table(conv, "Convergence study: every numerical parameter halved or doubled, and the modal cut-off against a 500 Hz basis (`results/studies/convergence.csv`).")
 
 # %% [markdown]
 # ## 2. Calculation parameters (Table 1)
@@ -180,7 +204,7 @@ if have("studies/convergence.csv"):
 
 # %% tags=["remove-input"]
 shown = table1[table1["parameter"].str.match(r"(bridge|track|train|electromagnet|controller)\.")]
-table(shown)
+table(shown, "Table 1. Calculation parameters of the bridge, the F-rail track, the train, the electromagnets and the controller, as the configuration that ran states them, with unit and source (`results/tables/table1.csv`).")
 
 # %% tags=["remove-input"]
 br, tr, tn, em = cfg["bridge"], cfg["track"], cfg["train"], cfg["electromagnet"]
@@ -219,8 +243,7 @@ display(Markdown(
     f"{modal['band_below']:.0f} Hz span {modal['local_band'][0]:.1f}-"
     f"{modal['local_band'][1]:.1f} Hz, densest inside the paper's {lo:g}-{hi:g} Hz, where no "
     "bridge mode lies."))
-table(table2)
-display(Markdown("*Table 2. Typical overall modes of A and B and six local F-rail modes of A.*"))
+table(table2, "Table 2. Typical overall modes of A and B and six local F-rail modes of A (`results/tables/table2.csv`).")
 figure("fig06_modal_distribution", f"Modes up to {cfg['modal']['fig06_f_max']:g} Hz.")
 figure("fig13_local_modes", "The modes nearest to wavelengths of "
        + ", ".join(f"{w:g}" for w in cfg["modal"]["fig13_wavelengths"]) + " m.")
@@ -298,7 +321,7 @@ for wl, s in local["wavelengths"].items():
                  / s["rail_acc_max_covering"],
                  "load edge / covering": max(s["load_max_entering"], s["load_max_leaving"])
                  / s["load_max_covering"]})
-table(pd.DataFrame(rows))
+table(pd.DataFrame(rows), "Single local modes in the full run of model A: the mode nearest each target wavelength, its excitation frequency v/λ, the F-rail acceleration peak, and the largest acceleration and generalised load while the train enters or leaves, over those while it covers the span (`results/metrics/local_modes.json`).")
 display(Markdown(
     "Each local mode is loaded by the moving magnets through its sinusoidal shape: while the "
     "uniform train covers the span, the positive and negative lobes cancel and the generalised "
@@ -377,7 +400,8 @@ if have("studies/irregularity.csv"):
 if have("studies/track_parameters.csv"):
     tp = pd.read_csv(studies_dir / "track_parameters.csv")
     table(tp[["variant", "k_support", "support_spacing", "local_min_hz", "local_median_hz",
-              "rail_local_share", "bridge_acc_local_amp", "rail_acc80_max", "force_local_amp"]])
+              "rail_local_share", "bridge_acc_local_amp", "rail_acc80_max", "force_local_amp"]],
+          "Track parameters: fastener stiffness and rail-bed spacing against the local band, the local deflection share and the responses (`results/studies/track_parameters.csv`).")
     base = tp[(tp["k_support"] == cfg["track"]["k_support"])
               & (tp["support_spacing"] == cfg["track"]["support_spacing"])].iloc[0]
     loudest = tp.loc[tp["bridge_acc_local_amp"].idxmax()]
@@ -462,7 +486,7 @@ for name in cfg.get("studies", {}):
                     "composite_action") and have(
             f"studies/{name}.csv"):
         display(Markdown(f"**Study `{name}`** (`results/studies/{name}.csv`)."))
-        table(pd.read_csv(studies_dir / f"{name}.csv"))
+        table(pd.read_csv(studies_dir / f"{name}.csv"), f"Study `{name}` (`results/studies/{name}.csv`).")
         figure(STUDIES[name].stem)
 
 
@@ -494,7 +518,7 @@ if have("identification/identified.yaml"):
         rows.append({"unknown": name, "config key": u["key"], "range": str(rng),
                      "identified": value, "by the fit rows": verdicts.get(name, ""),
                      "source of the range": u["source"]})
-    table(pd.DataFrame(rows))
+    table(pd.DataFrame(rows), "The unknowns of the paper, their ranges and sources, the identified values and what the two fit rows tell about each (`results/identification/identified.yaml`, `identifiability.csv`).")
     if verdicts:
         loose = [n for n, v in verdicts.items() if v != "determined"]
         display(Markdown(
@@ -511,7 +535,7 @@ if have("identification/identified.yaml"):
         f"*Identified set* ({found['evaluations']} coupled evaluations of both models). Fit "
         f"misfit {found['misfit']:.2f} against {found['misfit_default']:.1f} for the default set "
         "(1 = one row at the edge of its tolerance):"))
-    table(fit)
+    table(fit, "The fit rows on the identified and the default sets (`results/identification/fit.csv`).")
     design = pd.read_csv(RES / "identification/design.csv")
     by_model = design.groupby("load_model")[["bridge_acc80_A", "rail_acc80_A"]].max()
     display(Markdown(
@@ -618,7 +642,7 @@ if have("uq/bands.csv"):
                if max(abs(v) for _, v in moves[:2]) >= 0.2 else
                "the beam theory alone moves them less here: the rest is unexplained.")))
     display(Markdown("The two largest total indices per row and load model:"))
-    table(top[["id", "scenario", "unknown", "ST (95 %)", "S1 (95 %)"]])
+    table(top[["id", "scenario", "unknown", "ST (95 %)", "S1 (95 %)"]], "Sensitivity: the two largest total Sobol' indices per reported row and load model, with their 95 % bootstrap intervals (`results/uq/indices.csv`).")
 
 if have("studies/composite_action.csv"):
     ca = pd.read_csv(studies_dir / "composite_action.csv")
@@ -697,8 +721,12 @@ def colour(row):
     return [f"background-color: {tint[row['status_identified']]}"] * len(row)
 
 
-display(HTML(shown.style.apply(colour, axis=1).set_table_styles(styles).hide(axis="index")
-             .set_uuid("comparison").to_html()))  # table id T_comparison (tests/workflow/test_paper_browser.py)
+display(HTML('<figure class="paper-table wide"><figcaption>' + inline(numbered(
+    "Table", "Paper against reproduced: every value the paper reports, on the default and the "
+    "identified sets, with the paper-derived tolerance and, where a row differs, why "
+    "(`results/paper/comparison.csv`); rows tinted by the identified set's status.")) + "</figcaption>"
+    + shown.style.apply(colour, axis=1).set_table_styles(styles).hide(axis="index")
+    .set_uuid("comparison").to_html() + "</figure>"))  # id T_comparison: test_paper_browser.py
 
 
 # %% [markdown]

@@ -315,3 +315,19 @@ def test_a_case_that_selects_its_modes_runs_without_the_correction(config, bases
     wrong = modal_track(basis, kept, *args, truncation="static")
     x = np.linspace(1.0, 24.0, 47)
     assert wrong.residual_output("rail", x).max() > 3 * full.residual_output("rail", x).max()
+
+
+def test_a_run_logs_its_progress_every_10_percent_with_rate_and_eta(caplog, bases, sections):
+    """Logs have no progress bar: one line per 10 % of the steps, with the rate and the time
+    left (0 s at 100 %)."""
+    import logging
+    import re
+
+    from maglev_bridge.interaction.runner import run_case
+
+    with caplog.at_level(logging.INFO, logger="maglev_bridge"):
+        run_case(bases["B"], {"model": "B", "speed_kmh": 100.0}, sections, "B_progress")
+    lines = [r.getMessage() for r in caplog.records if " steps/s, ETA " in r.getMessage()]
+    shares = [int(re.search(r": (\d+) % ", line).group(1)) for line in lines]
+    assert shares == list(range(10, 101, 10))
+    assert lines[-1].endswith("ETA 0.0 s") and lines[0].startswith("B_progress: 10 % (t = ")

@@ -23,8 +23,8 @@ rule paper_values:
 
 
 
-# The paper (results/paper/paper.html) and the quick paper without the UQ
-# (results/paper/quick/paper.html): the same notebook on the results each declares.
+# The paper (results/paper/paper.html and its print, paper.pdf) and the quick paper without the
+# UQ (results/paper/quick/paper.html): the same notebook on the results each declares.
 for _name, _with_uq, _dir in (("paper", True, "results/paper"),
                               ("paper_quick", False, "results/paper/quick")):
 
@@ -38,6 +38,7 @@ for _name, _with_uq, _dir in (("paper", True, "results/paper"),
             if _with_uq else f"{_dir}/paper.html",
             ipynb=f"{_dir}/paper.ipynb",
             manifest=manifest(_name),
+            **({"pdf": f"{_dir}/paper.pdf"} if _with_uq else {}),
         params:
             **job_params(_name),
         log:

@@ -110,12 +110,14 @@ def evaluate(
     config: dict[str, Any],
     sample: dict[str, Any],
     spec: list[Unknown],
+    label: str = "sample",
 ) -> dict[str, Any]:
     """Every comparison value the paper's A and B runs determine, for one sample: the row ids
     of ``compare.MEASURES`` (numbers in the paper's units, relations as 1 / 0); an unstable or
     failed run gives ``stable`` 0 and no values. A sample that sets a value the modes depend on
     (a section property: ``structure.bridge.modal_inputs``) runs on its own bases, extracted
-    as the modal rule does; the others on ``bases``."""
+    as the modal rule does; the others on ``bases``. Its runs are logged as
+    ``{label} {model}`` (``uq 17 (point) A``)."""
     from ..interaction.coupling import SimulationError
     from ..interaction.runner import run_case, run_sections
     from . import metrics
@@ -128,7 +130,7 @@ def evaluate(
         for model in PAPER_MODELS:
             case = {"model": model, "speed_kmh": speed}
             basis = sample_basis(bases[model], config, cfg, model)
-            run, meta = run_case(basis, case, sections, f"{model}_{speed:g}")
+            run, meta = run_case(basis, case, sections, f"{label} {model}")
             res[model] = metrics.run_metrics(run, meta, cfg["metrics"])
     except SimulationError as e:
         log.info("sample refused: %s", e)

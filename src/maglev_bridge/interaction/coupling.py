@@ -20,6 +20,7 @@ from __future__ import annotations
 import contextlib
 import logging
 import sys
+import time
 from types import SimpleNamespace
 from typing import Any
 
@@ -146,6 +147,16 @@ def _progress_bar(total: int, name: str):
     return contextlib.nullcontext(SimpleNamespace(update=lambda n: None))
 
 
+def progress_line(
+    name: str, done: float, seconds: float, steps: int, t: float, t_end: float, nose: float
+) -> str:
+    """'A_100: 30 % (t = 1.09 / 3.65 s, nose at 29.8 m), 31200 steps/s, ETA 1.9 s'."""
+    rate = steps / seconds if seconds > 0 else float("inf")
+    eta = seconds * (1 - done) / done if done > 0 else float("nan")
+    return (f"{name}: {100 * done:.0f} % (t = {t:.2f} / {t_end:.2f} s, nose at {nose:.1f} m), "
+            f"{rate:.0f} steps/s, ETA {eta:.1f} s")  # fmt: skip
+
+
 def simulate(
     track: ModalTrack,
     train: Train,
@@ -191,8 +202,9 @@ def simulate(
             track.residual_output(k, offsets[0] + nose_all[0]) for k in track.residual_outputs
         ]
         h.residual_disp[:, 0] = np.array(at_rest) @ h.force[:, 0]
-    chunk = max(1, n_steps // 40)
+    chunk = max(1, -(-n_steps // 40))  # 40 chunks at most: every 10 % ends on one
     progress = _progress_bar(n_steps, name)
+    started, next_report = time.perf_counter(), 0.1
     with progress as bar:
         for n0 in range(1, n_steps + 1, chunk):
             n1 = min(n0 + chunk, n_steps + 1)
@@ -200,14 +212,11 @@ def simulate(
             if status != OK:
                 raise SimulationError(_failure(status, name, t_all[n], err, state, sim))
             bar.update(n1 - n0)
-            if (n1 - 1) % (10 * chunk) < chunk:
-                log.info(
-                    "%s: t = %.2f / %.2f s, nose at %.1f m",
-                    name,
-                    t_all[n1 - 1],
-                    t_all[-1],
-                    nose_all[n1 - 1],
-                )
+            done = (n1 - 1) / n_steps
+            if done >= next_report - 1e-12:  # a plain line per 10 % (logs have no bar)
+                next_report = np.floor(done * 10 + 1e-9) / 10 + 0.1
+                log.info(progress_line(name, done, time.perf_counter() - started, n1 - 1,
+                                       t_all[n1 - 1], t_all[-1], nose_all[n1 - 1]))  # fmt: skip
     return h._replace(**output_histories(track, h, model.dt, model.stride))
 
 

@@ -32,7 +32,8 @@ def figure_stage(
     name: str, inputs: dict[str, Any], params: dict[str, Any], style: str | Path, out: Paths
 ) -> None:
     """Draw figure ``name`` of ``report.registry.FIGURES`` from input paths (a path or a list
-    of paths per name) with matplotlib style file ``style``, to every path of ``out``."""
+    of paths per name) with matplotlib style file ``style``, to every path of ``out``; a
+    figure with overlapping texts or a legend over data is refused (``report.layout``)."""
     import matplotlib
 
     from ..report.registry import FIGURES
@@ -43,5 +44,11 @@ def figure_stage(
     loaded = {
         k: [load(p) for p in v] if isinstance(v, list) else load(v) for k, v in inputs.items()
     }
+    from ..report.layout import problems
+
     with matplotlib.rc_context(fname=str(style)):
-        io.save_figure(plot(**data(**loaded, **params)), out)
+        fig = plot(**data(**loaded, **params))
+        found = problems(fig)
+        if found:  # overlapping labels or a legend over data: not fit to print
+            raise ValueError(f"figure {name}: " + "; ".join(found))
+        io.save_figure(fig, out)

@@ -57,17 +57,19 @@ def design_batch_stage(
     bases, facts = _bases(modal_npzs), io.reported_rows(reported)
     rows, t0 = [], time.perf_counter()
     for k, i in enumerate(mine):
-        values = ident.evaluate(bases, config, samples[i], spec)
+        values = ident.evaluate(bases, config, samples[i], spec, f"design {i}")
         misfit = ident.misfit(values, facts, spec_cfg["fit"])  # the fit rows only
         rows.append({"sample": i} | _row(samples[i], values, misfit))
+        seconds = time.perf_counter() - t0
         log.info(
-            "design sample %d (%d of %d in batch %d): misfit %.3g, %.1f s so far",
+            "design sample %d (%d of %d in batch %d): misfit %.3g, %.1f s so far, ETA %.0f s",
             i,
             k + 1,
             len(mine),
             batch,
             misfit,
-            time.perf_counter() - t0,
+            seconds,
+            seconds * (len(mine) - k - 1) / (k + 1),
         )
     io.save_table(csv, pd.DataFrame(rows))
 
@@ -85,7 +87,7 @@ def identify_stage(
     spec = ident.unknowns(spec_cfg["unknowns"])
     facts, bases = io.reported_rows(reported), _bases(modal_npzs)
     names = [u.name for u in spec]
-    default = ident.evaluate(bases, config, {}, spec)
+    default = ident.evaluate(bases, config, {}, spec, "default set")
     design = scored_design(design_csvs, default, spec, config, facts)
     io.save_table(out / "design.csv", design)
     best = design.loc[design["objective"].idxmin()]
@@ -97,7 +99,7 @@ def identify_stage(
     cache: dict[str, dict[str, Any]] = {}
 
     def objective(sample: dict[str, Any]) -> float:
-        values = ident.evaluate(bases, config, sample, spec)
+        values = ident.evaluate(bases, config, sample, spec, f"refine {len(cache) + 1}")
         cache[repr(sample)] = values
         return objective_value(values, default, sample, spec, config, facts)
 
@@ -107,7 +109,7 @@ def identify_stage(
     refined = min(history, key=lambda h: h[1]) if history else (start, float(best["objective"]))
     sample = refined[0] if refined[1] <= best["objective"] else start
     identified = {n: _rounded(sample[n]) for n in names}  # what the DAG's A_id / B_id run
-    values = ident.evaluate(bases, config, identified, spec)
+    values = ident.evaluate(bases, config, identified, spec, "identified set")
     misfit = ident.misfit(values, facts, spec_cfg["fit"])
     result = {
         "identified": identified,

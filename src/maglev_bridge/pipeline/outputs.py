@@ -33,8 +33,11 @@ accelerations are downward positive. This file is written by rule `outputs` from
 * `provenance/<rule>/<wildcards>.json`: one manifest per job: its fingerprint (its params and
   its inputs' fingerprints, chained), its params, and each output's size and SHA-256. A job
   refuses an input whose manifest or bytes are not the ones its fingerprint expects.
-* `figures/`, `paper/paper.html`, `report.html` (Snakemake's report, `make report`), `logs/`,
-  `benchmarks/` (Snakemake benchmark files: wall time and memory per job).
+* `figures/`, `paper/paper.html` and `paper/paper.pdf`, `report.html` (Snakemake's report,
+  `make report`), `logs/`, `benchmarks/` (Snakemake benchmark files: wall time and memory per
+  job).
+* `cli/`, `export/`: what `maglev-bridge run`, `export` and `export-basis` write; not the DAG's
+  files, and nothing of the DAG reads them.
 """
 
 

@@ -8,17 +8,28 @@ from pathlib import Path
 from .log import log
 
 
+def title(nb) -> str:
+    """The paper's title: the first level-1 heading of its notebook."""
+    for cell in nb.cells:
+        for line in cell.source.splitlines() if cell.cell_type == "markdown" else ():
+            if line.startswith("# "):
+                return line[2:].strip()
+    return "maglev-bridge paper"
+
+
 def render_paper(
     source: str | Path,
     root: str | Path,
     ipynb: str | Path,
     html: str | Path,
     declared: list[str] | None = None,
+    pdf: str | Path | None = None,
 ) -> None:
     """Execute the paper's notebook (jupytext text form) in ``root`` and export one
-    self-contained HTML page: figures are embedded as data, code cells are hidden. With
-    ``declared`` (the result files its rule declares), a first cell sets ``DECLARED``: the
-    notebook then reads those files only, and shows a section only if its files are there."""
+    self-contained HTML page titled as the paper: figures are embedded as data, code cells
+    are hidden. With ``declared`` (the result files its rule declares), a first cell sets
+    ``DECLARED``: the notebook then reads those files only, and shows a section only if its
+    files are there. With ``pdf``, the same page printed to it (``write_pdf``)."""
     import jupytext
     import nbformat
     from nbclient import NotebookClient
@@ -42,5 +53,21 @@ def render_paper(
         exclude_output_prompt=True,
         extra_template_basedirs=[str(Path(source).parent / "template")],
         template_name="offline",  # paper/template/offline: no scripts from CDNs
-    ).from_notebook_node(nb)
+    ).from_notebook_node(nb, resources={"metadata": {"name": title(nb)}})
     Path(html).write_text(body)
+    if pdf is not None:
+        write_pdf(body, Path(source).parent / "print.css", pdf)
+
+
+def write_pdf(html: str, css: str | Path, pdf: str | Path) -> int:
+    """Print the page ``html`` to ``pdf`` with the stylesheet ``css`` (A4, numbered pages,
+    figures kept whole) by WeasyPrint: CSS paged media from the package registry, no browser.
+    Returns the page count."""
+    from weasyprint import CSS, HTML
+
+    t0 = time.perf_counter()
+    document = HTML(string=html).render(stylesheets=[CSS(filename=str(css))])
+    document.write_pdf(str(pdf))
+    log.info("paper printed to %d PDF pages in %.1f s", len(document.pages),
+             time.perf_counter() - t0)  # fmt: skip
+    return len(document.pages)

@@ -34,15 +34,20 @@ def uq_batch_stage(
     mine = range(batch, len(samples), cfg["batches"])
     rows, t0 = [], time.perf_counter()
     for k, i in enumerate(mine):
-        rows.append({"sample": i} | samples[i] | ident.evaluate(bases, config, samples[i], spec))
-        if (k + 1) % 8 == 0 or k + 1 == len(mine):
-            log.info(
-                "UQ batch %d: %d of %d samples, %.1f s",
-                batch,
-                k + 1,
-                len(mine),
-                time.perf_counter() - t0,
+        rows.append(
+            {"sample": i}
+            | samples[i]
+            | ident.evaluate(
+                bases, config, samples[i], spec, f"uq {i} ({samples[i]['load_model']})"
             )
+        )
+        if (k + 1) % 8 == 0 or k + 1 == len(mine):
+            seconds = time.perf_counter() - t0
+            log.info(
+                "UQ batch %d: %d of %d samples (%.0f %%), %.1f s, ETA %.0f s",
+                batch, k + 1, len(mine), 100 * (k + 1) / len(mine), seconds,
+                seconds * (len(mine) - k - 1) / (k + 1),
+            )  # fmt: skip
     io.save_table(csv, pd.DataFrame(rows))
 
 

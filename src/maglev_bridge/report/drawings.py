@@ -10,6 +10,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
+from .plotting import finish  # noqa: E402
+
 GROUP_STYLE = {
     "girder": {"color": "0.35", "lw": 1.6, "label": "box girder (BEAM188-type)"},
     "diaphragm": {"color": "tab:blue", "lw": 1.0, "label": "diaphragm"},
@@ -86,7 +88,7 @@ def fe_models(models: dict[str, dict[str, np.ndarray]], counts: dict[str, int]) 
             handles.setdefault(lab, h)
     np.atleast_1d(axes)[-1].set_xlabel("x along the span [m] (true scale on the near girder)")
     fig.legend(handles.values(), handles.keys(), loc="lower center", ncol=3, frameon=False)
-    fig.tight_layout(rect=(0, 0.09, 1, 1))
+    finish(fig, rect=(0, 0.09, 1, 1))
     return fig
 
 
@@ -168,5 +170,5 @@ def local_mode_shapes(
         ncol=2,
         frameon=False,
     )
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    finish(fig, rect=(0, 0, 1, 0.96))
     return fig

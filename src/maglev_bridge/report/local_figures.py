@@ -60,7 +60,7 @@ def generalised_loads(study_npz: Run, study_json: dict[str, Any], sim_a: Run) ->
             "scale": 1e-3,
             "ylabel": "Q [kN kg$^{-1/2}$]",
             "phases": phases(sim_a),
-            "legend": True,
+            "legend_outside": True,
         }
         for k, s in enumerate(study_json["wavelengths"].values())
     ]
@@ -103,4 +103,6 @@ def single_mode_force(
             "vlines": [(float(f[0]), f"{w} m") for w, f in local.items() if len(f)],
         },
     ]
+    for r in rows:
+        r["legend_outside"] = True
     return {"rows": rows, "xlabel": "", "height": 2.5, "sharex": False}

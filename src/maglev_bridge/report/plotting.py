@@ -12,16 +12,43 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
+from matplotlib.ticker import LogFormatterSciNotation, LogLocator, NullFormatter  # noqa: E402
 
 LINE_STYLES = ("-", "--", (0, (1, 1)), "-.")
 PHASE_COLOURS = {"entering": "tab:green", "covering": "0.6", "leaving": "tab:purple"}
 
 
+def finish(fig: Figure, rect: tuple[float, float, float, float] = (0, 0, 1, 1)) -> Figure:
+    """Lay a figure out for print: axes far enough apart that the tick labels of neighbours
+    do not meet, and a log axis of under two decades labelled at 1, 2 and 5 per decade only
+    (matplotlib labels every minor tick there)."""
+    for ax in fig.axes:
+        for axis, scale, (lo, hi) in ((ax.xaxis, ax.get_xscale(), ax.get_xlim()),
+                                      (ax.yaxis, ax.get_yscale(), ax.get_ylim())):  # fmt: skip
+            if scale == "log" and 0 < lo < hi < 100 * lo:  # under two decades: crowded minors
+                axis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+                axis.set_major_formatter(LogFormatterSciNotation(labelOnlyBase=False))
+                axis.set_minor_formatter(NullFormatter())
+    fig.tight_layout(rect=rect, h_pad=1.2, w_pad=1.2)
+    return fig
+
+
 def _decorate(ax, panel: dict) -> None:
     for name, (t0, t1) in panel.get("phases", {}).items():
         ax.axvspan(t0, t1, color=PHASE_COLOURS[name], alpha=0.07, lw=0)
+    for x0, x1, label in panel.get("spans", []):  # a named band, shaded and labelled
+        ax.axvspan(x0, x1, color="tab:orange", alpha=0.12, lw=0)
+        ax.annotate(label, ((x0 + x1) / 2, 1.0), xycoords=("data", "axes fraction"),
+                    xytext=(0, -9), textcoords="offset points", fontsize=7, color="0.3",
+                    ha="center")  # fmt: skip
     for k, (x, label) in enumerate(panel.get("vlines", [])):
         ax.axvline(x, color="0.3", lw=0.7, ls="--")
+        if panel.get("numbered_marks") and label:  # a number above the axes, keyed below
+            label = str(k + 1)
+            ax.annotate(label, (x, 1.0), xycoords=("data", "axes fraction"),
+                        xytext=(0, -2 - 8 * (k % 2)), textcoords="offset points", fontsize=6.5,
+                        color="0.3", ha="center", va="top")  # fmt: skip
+            continue
         ax.annotate(
             label,
             (x, 1.0),
@@ -56,25 +83,32 @@ def panels(
     height: float = 2.0,
     sharex: bool = True,
     phase_legend: bool = False,
+    letters: bool = False,
+    footnote: str = "",
 ) -> Figure:
     """A column of panels; each panel dict has ``lines`` [(x, y, label)] (or (x, y, label,
     matplotlib style keywords)) already in the units of its ``ylabel`` ([mm], [kN] ...),
     optional ``scale`` (y multiplier for display), ``title``, ``xlabel`` (per panel, for mixed
     time/frequency columns), ``xlim``, ``ylim``, ``logy``, ``legend_outside`` (right of the
-    axes), ``vlines`` [(x, label)] and ``phases`` {name: (t0, t1)} shading when the train
-    enters, covers and leaves the span."""
+    axes), ``vlines`` [(x, label)] (with ``numbered_marks``: numbered inside the axes, the
+    labels keyed in ``footnote``) and ``phases`` {name: (t0, t1)} shading when the train
+    enters, covers and leaves the span; ``letters``: (a), (b), ... before each panel's title,
+    as the paper letters its panels; ``footnote``: a line of text under the figure."""
     fig, axes = plt.subplots(
         len(rows), 1, figsize=(width, height * len(rows)), sharex=sharex, squeeze=False
     )
-    for ax, panel in zip(axes[:, 0], rows, strict=True):
+    for k, (ax, panel) in enumerate(zip(axes[:, 0], rows, strict=True)):
+        if letters:
+            panel = panel | {"title": f"({chr(97 + k)}) {panel.get('title', '')}".strip()}
         scale = panel.get("scale", 1.0)
         for k, (x, y, label, *style) in enumerate(panel["lines"]):  # dashes: overlaps show
             x, y = np.asarray(x), scale * np.asarray(y)
             if "xlim" in panel:  # autoscale y on what is shown
                 keep = (x >= panel["xlim"][0]) & (x <= panel["xlim"][1])
                 x, y = x[keep], y[keep]
-            kw = {"lw": panel.get("lw", 0.9), "ls": LINE_STYLES[k % len(LINE_STYLES)]}
-            ax.plot(x, y, label=label, zorder=3 - 0.1 * k, **(kw | (style[0] if style else {})))
+            kw = {"lw": panel.get("lw", 0.9), "ls": LINE_STYLES[k % len(LINE_STYLES)],
+                  "zorder": 3 - 0.1 * k}  # fmt: skip
+            ax.plot(x, y, label=label, **(kw | (style[0] if style else {})))
         _decorate(ax, panel)
     if xlabel:
         axes[-1, 0].set_xlabel(xlabel)
@@ -87,10 +121,11 @@ def panels(
             ncol=3,
             frameon=False,
         )
-        fig.tight_layout(rect=(0, 0.05, 1, 1))
-    else:
-        fig.tight_layout()
-    return fig
+        return finish(fig, rect=(0, 0.05, 1, 1))
+    if footnote:
+        fig.text(0.01, 0.005, footnote, fontsize=6.5, color="0.3", wrap=True, va="bottom")
+        return finish(fig, rect=(0, 0.6 / (height * len(rows)), 1, 1))
+    return finish(fig)
 
 
 def spread(table, columns: list[tuple[str, float, str]]) -> Figure:
@@ -123,8 +158,7 @@ def spread(table, columns: list[tuple[str, float, str]]) -> Figure:
         ax.set_title(label)
         ax.grid(axis="x", visible=False)
     axes[0].legend(loc="best", fontsize=6)
-    fig.tight_layout()
-    return fig
+    return finish(fig)
 
 
 def design_chart(table) -> Figure:
@@ -180,8 +214,7 @@ def design_chart(table) -> Figure:
             if j == 0:
                 ax.set_ylabel(row["ylabel"])
         axes[-1, j].set_xlabel(xlabel)
-    fig.tight_layout()
-    return fig
+    return finish(fig)
 
 
 def forest(rows: list[dict], scenarios: list[str]) -> Figure:
@@ -190,7 +223,7 @@ def forest(rows: list[dict], scenarios: list[str]) -> Figure:
     scenario, where the runs give one), the default and the identified set (markers).
     ``rows``: label, tol_lo, tol_hi, default, identified (ratios) and bands (scenario ->
     (p05, p95) ratios)."""
-    fig, ax = plt.subplots(figsize=(7.0, 0.4 * len(rows) + 1.8))
+    fig, ax = plt.subplots(figsize=(7.0, 0.48 * len(rows) + 1.8))
     y = np.arange(len(rows))[::-1]
     offsets = np.linspace(-0.18, 0.18, len(scenarios)) if len(scenarios) > 1 else [0.0]
     colours = {s: f"C{k}" for k, s in zip((0, 4, 5, 6, 7), scenarios, strict=False)}
@@ -208,11 +241,14 @@ def forest(rows: list[dict], scenarios: list[str]) -> Figure:
     ax.fill_between([], [], color="0.88", label="paper's value and tolerance")
     ax.axvline(1.0, color="0.2", lw=0.8)
     ax.set_xscale("log")
-    ax.set_yticks(y, [r["label"] for r in rows])
+    lo, hi = ax.get_xlim()
+    ticks = [t for t in (0.1, 0.2, 0.3, 0.5, 0.7, 1, 1.5, 2, 3, 5) if lo <= t <= hi]
+    ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.set_yticks(y, [r["label"] for r in rows], fontsize=7)
     ax.set_xlabel("reproduced / paper [-]")
     ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, fontsize=7, frameon=False)
-    fig.tight_layout()
-    return fig
+    return finish(fig)
 
 
 ROW_WORDS = {  # run rows in words for figure legends
@@ -255,8 +291,7 @@ def composite_chart(
     for ax, letter in zip(axes, "abc", strict=True):
         ax.legend(fontsize=7, loc="best", frameon=False)
         ax.set_title(f"({letter})", loc="left")
-    fig.tight_layout()
-    return fig
+    return finish(fig)
 
 
 def case_bars(labels: list[str], columns: dict[str, np.ndarray], ylabels: dict[str, str]) -> Figure:
@@ -270,5 +305,4 @@ def case_bars(labels: list[str], columns: dict[str, np.ndarray], ylabels: dict[s
         ax.set_ylabel(ylabels.get(name, name))
         ax.set_title(name, loc="left")
     axes[-1, 0].set_xticks(x, labels, rotation=30, ha="right")
-    fig.tight_layout()
-    return fig
+    return finish(fig)

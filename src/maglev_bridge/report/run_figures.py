@@ -39,7 +39,12 @@ def deflections(sim_a: Run, sim_b: Run) -> dict[str, Any]:
         "lines": [
             (a["t"], a["rail_disp"], "F-rail, model A"),
             (a["t"], a["bridge_disp"], "bridge, model A"),
-            (b["t"], b["bridge_disp"], "bridge, model B"),
+            (
+                b["t"],
+                b["bridge_disp"],
+                "bridge, model B (wide: A lies on it)",
+                {"lw": 3.5, "alpha": 0.3, "ls": "-", "color": "tab:green", "zorder": 1},
+            ),
         ],
         "scale": 1e3,
         "ylabel": "deflection [mm] (down +)",
@@ -94,17 +99,20 @@ def accelerations(
         (b["t"], b["bridge_acc"], "bridge, model B"),
     ]
     rows = [
-        time_panel(rail, legend=True, title=f"(a) time domain, {cutoff:g} Hz low-pass"),
-        time_panel(bridges),
-        spectrum_panel([(x, label) for _, x, label in bridges], "(b) frequency domain, bridges"),
+        time_panel(rail, legend=True, title=f"F-rail, {cutoff:g} Hz low-pass"),
+        time_panel(bridges, title=f"bridges, {cutoff:g} Hz low-pass"),
+        spectrum_panel([(x, label) for _, x, label in bridges], "spectra, bridges"),
         spectrum_panel(
             [(a["rail_acc"], "F-rail, model A"), (a["bridge_acc"], "bridge, model A")],
-            "(c) frequency domain, model A",
+            "spectra, model A",
             logy=log_rail,
             **({"ylim": (1e-5, None)} if log_rail else {}),
         ),
     ]
-    return {"rows": rows, "xlabel": "", "height": 1.9, "sharex": False}
+    for r in rows:
+        r["legend_outside"] = True
+    return {"rows": rows, "xlabel": "", "height": 1.9, "sharex": False, "letters": True,
+            "width": 7.4}  # fmt: skip
 
 
 def force_gap(sim_a: Run, sim_b: Run, labels: tuple[str, str]) -> dict[str, Any]:
@@ -157,7 +165,7 @@ def force_spectra(
             "lines": lines,
             "ylabel": "amplitude [N]",
             "xlim": (0, low),
-            "title": f"(a) 0-{low:g} Hz",
+            "title": f"0-{low:g} Hz",
             "vlines": [(low_peak, f"{low_peak:g} Hz")],
         },
         {
@@ -166,8 +174,11 @@ def force_spectra(
             "xlim": (0, high),
             "logy": True,
             "ylim": (1e-2, None),
-            "title": f"(b) 0-{high:g} Hz",
-            "vlines": [(band[0], f"{band[0]:g}"), (band[1], f"{band[1]:g} Hz")],
+            "title": f"0-{high:g} Hz",
+            "spans": [(band[0], band[1], f"local band {band[0]:g}-{band[1]:g} Hz")],
         },
     ]
-    return {"rows": rows, "xlabel": "frequency [Hz]", "height": 2.3, "sharex": False}
+    for r in rows:
+        r["legend_outside"] = True
+    return {"rows": rows, "xlabel": "frequency [Hz]", "height": 2.3, "sharex": False,
+            "letters": True, "width": 7.4}  # fmt: skip

@@ -36,6 +36,7 @@ def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, 
             "lines": _by_model(t, "bridge_defl_max", 1e3),
             "ylabel": "max deflection [mm]",
             "vlines": [(v, label) for v, label in marks],
+            "numbered_marks": True,
             "title": "mid-span bridge deflection",
         },
         {"lines": _by_model(t, "daf"), "ylabel": "DAF [-]", "title": "dynamic amplification"},
@@ -64,7 +65,11 @@ def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, 
     ]
     for r in rows[1:]:
         r["vlines"] = [(v, "") for v, _ in marks]
-    return {"rows": rows, "xlabel": "speed [km/h]", "height": 1.75}
+    for r in rows:
+        r["legend_outside"] = True
+    key = ", ".join(f"{k + 1} {label} ({v:.0f} km/h)" for k, (v, label) in enumerate(marks))
+    return {"rows": rows, "xlabel": "speed [km/h]", "height": 1.75, "width": 7.4,
+            "footnote": "Dashed, predicted resonance speeds: " + key}  # fmt: skip
 
 
 def structures_vs_speed(csv: pd.DataFrame) -> dict[str, Any]:
@@ -133,6 +138,15 @@ def composite_action(csv: pd.DataFrame, physical_range: list[float]) -> dict[str
     }  # fmt: skip
 
 
+def row_words(fact: dict[str, Any], width: int = 34) -> str:
+    """A reported row in words with its unit, wrapped (``max mid-span bridge dynamic
+    deflection, model A [mm]``)."""
+    import textwrap
+
+    text = f"{fact['quantity']} [{fact.get('unit', '-')}]"
+    return "\n".join(textwrap.wrap(text, width))
+
+
 def uq_forest(
     comparison: pd.DataFrame, bands: pd.DataFrame, reported: dict[str, dict[str, Any]]
 ) -> dict[str, Any]:
@@ -149,7 +163,7 @@ def uq_forest(
         mine = bands[bands["id"] == row_id]
         rows.append(
             {
-                "label": f"{row_id} ({fact.get('unit', '-')})",
+                "label": row_words(fact),
                 "tol_lo": 1 - tol,
                 "tol_hi": 1 + tol,
                 "default": 1 + table.loc[row_id, "rel_error"],

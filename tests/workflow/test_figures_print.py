@@ -1,0 +1,63 @@
+"""Figures fit to print (``report.layout``): the checks every figure rule applies find
+overlapping texts and a legend over data, and pass a figure that has neither; every figure
+the DAG drew passed them (a figure rule refuses one that does not)."""
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from maglev_bridge.report import layout  # noqa: E402
+
+
+def test_overlapping_texts_are_found_and_separate_ones_pass():
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.text(0.5, 0.5, "first label", transform=ax.transAxes)
+    ax.text(0.52, 0.5, "second label", transform=ax.transAxes)
+    ax.text(0.1, 0.1, "far away", transform=ax.transAxes)
+    assert layout.problems(fig) == ["texts overlap: 'first label' / 'second label'"]
+    plt.close(fig)
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("deflection [mm]")
+    ax.plot([0, 1], [0, 1], label="model A")
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0))
+    fig.tight_layout()
+    assert layout.problems(fig) == []
+    plt.close(fig)
+
+
+def test_a_legend_over_data_is_found():
+    fig, ax = plt.subplots(figsize=(4, 3))
+    x = np.linspace(0, 1, 200)
+    ax.plot(x, np.ones_like(x), label="flat line under the legend")
+    ax.set_ylim(0, 1.05)
+    ax.legend(loc="upper right")
+    assert layout.legends_over_data(fig) == [
+        "axes 0: its legend covers 'flat line under the legend'"
+    ]
+    plt.close(fig)
+
+
+def test_a_vertical_mark_is_not_data():
+    """axvline marks (unlabelled, in axes co-ordinates) may pass under a legend."""
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.plot([0, 1], [0.1, 0.1], label="low line")
+    ax.set_ylim(0, 1)
+    ax.axvline(0.9, color="0.3")
+    ax.legend(loc="upper right")
+    assert layout.legends_over_data(fig) == []
+    plt.close(fig)
+
+
+def test_a_tick_outside_the_view_is_not_drawn_text():
+    """matplotlib keeps tick labels outside the axis limits without drawing them: such a label
+    (x = -0.5 left of a view that starts at 0) meets no y tick label."""
+    fig, ax = plt.subplots(figsize=(4, 3))
+    ax.plot([0.0, 3.5], [-0.04, 0.04], label="line")
+    ax.set_xticks([-0.5, 0.0, 1.0, 2.0, 3.0])
+    ax.set_xlim(0.0, 3.5)
+    fig.tight_layout()
+    assert layout.text_overlaps(fig) == []
+    plt.close(fig)

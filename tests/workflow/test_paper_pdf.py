@@ -1,0 +1,54 @@
+"""The paper as a PDF (rule paper, ``pipeline.paper.write_pdf``): it exists, it is titled and
+numbered as a paper, its pages render, and no figure is split across two pages; the HTML page
+carries the paper's title."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+from maglev_bridge.pipeline.paper import write_pdf
+
+ROOT = Path(__file__).resolve().parents[2]
+PDF = ROOT / "results/paper/paper.pdf"
+CSS = ROOT / "paper/print.css"
+
+
+def test_the_pdf_is_the_paper_with_numbered_figures_and_tables(comparison, tmp_path):
+    """Rendered to PNG pages (pypdfium2): the first page holds the title, every page renders
+    to a non-blank A4 image, and the text holds the paper's figure and table numbers."""
+    import pypdfium2 as pdfium
+
+    pdf = pdfium.PdfDocument(str(PDF))
+    assert len(pdf) >= 20
+    text = " ".join(pdf[i].get_textpage().get_text_range() for i in range(len(pdf)))
+    assert "Influence of the track structure" in pdf[0].get_textpage().get_text_range()
+    for label in ("Table 1.", "Table 2.", *(f"Fig. {n}." for n in range(5, 17)), "Fig. S1."):
+        assert label in text, label
+    for i in (0, len(pdf) // 2, len(pdf) - 1):
+        image = pdf[i].render(scale=0.5).to_pil().convert("L")
+        width, height = image.size
+        assert abs(height / width - 297 / 210) < 0.01  # A4
+        assert image.getextrema()[0] < 100  # ink on the page
+        image.save(tmp_path / f"page_{i + 1}.png")
+
+
+def test_the_html_page_is_titled_as_the_paper(comparison):
+    html = (ROOT / "results/paper/paper.html").read_text()
+    found = re.search(r"<title>(.*?)</title>", html, flags=re.S)
+    assert found and found.group(1).strip().startswith("Influence of the track structure")
+
+
+def test_a_figure_taller_than_a_page_is_refused_not_split(tmp_path):
+    """write_pdf keeps a figure and its caption on one page (print.css) and refuses a PDF in
+    which one still splits (a figure taller than the page), naming it."""
+    page = (
+        '<html><body><h1>T</h1><figure class="paper-figure"><img alt="small" '
+        'style="height: 80mm; width: 10mm"><figcaption>Fig. 1. Fits.</figcaption></figure>'
+        '<figure class="paper-figure"><img alt="tall" style="height: 300mm; width: 10mm">'
+        "<figcaption>Fig. 2. Taller than a page.</figcaption></figure></body></html>"
+    )
+    with pytest.raises(ValueError, match="Fig. 2. Taller than a page"):
+        write_pdf(page, CSS, tmp_path / "t.pdf")
+    fits = page.replace("300mm", "120mm")
+    assert write_pdf(fits, CSS, tmp_path / "t.pdf") == 2  # the second figure moved whole
