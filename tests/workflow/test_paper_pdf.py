@@ -41,14 +41,15 @@ def test_the_html_page_is_titled_as_the_paper(comparison):
 
 def test_a_figure_taller_than_a_page_is_refused_not_split(tmp_path):
     """write_pdf keeps a figure and its caption on one page (print.css) and refuses a PDF in
-    which one still splits (a figure taller than the page), naming it."""
+    which one still splits (a figure taller than the page; an image is shrunk to 200 mm, so a
+    block stands for it), naming it."""
     page = (
         '<html><body><h1>T</h1><figure class="paper-figure"><img alt="small" '
         'style="height: 80mm; width: 10mm"><figcaption>Fig. 1. Fits.</figcaption></figure>'
-        '<figure class="paper-figure"><img alt="tall" style="height: 300mm; width: 10mm">'
+        '<figure class="paper-figure"><div style="height: 300mm; width: 10mm"></div>'
         "<figcaption>Fig. 2. Taller than a page.</figcaption></figure></body></html>"
     )
     with pytest.raises(ValueError, match="Fig. 2. Taller than a page"):
         write_pdf(page, CSS, tmp_path / "t.pdf")
-    fits = page.replace("300mm", "120mm")
+    fits = page.replace("300mm", "200mm")  # with the first it exceeds a page: moved whole
     assert write_pdf(fits, CSS, tmp_path / "t.pdf") == 2  # the second figure moved whole

@@ -62,12 +62,36 @@ def render_paper(
 def write_pdf(html: str, css: str | Path, pdf: str | Path) -> int:
     """Print the page ``html`` to ``pdf`` with the stylesheet ``css`` (A4, numbered pages,
     figures kept whole) by WeasyPrint: CSS paged media from the package registry, no browser.
-    Returns the page count."""
+    A figure that still splits (taller than a page) is refused, naming its caption. Returns the
+    page count."""
     from weasyprint import CSS, HTML
 
     t0 = time.perf_counter()
     document = HTML(string=html).render(stylesheets=[CSS(filename=str(css))])
+    split = split_figures(document)
+    if split:  # taller than a page: shrink it rather than print it in two halves
+        raise ValueError(f"{pdf}: figures split across pages: {split}")
     document.write_pdf(str(pdf))
     log.info("paper printed to %d PDF pages in %.1f s", len(document.pages),
              time.perf_counter() - t0)  # fmt: skip
     return len(document.pages)
+
+
+def split_figures(document) -> list[str]:
+    """Captions of the ``figure`` elements that a rendered WeasyPrint document lays out on more
+    than one page."""
+    pages: dict[int, set[int]] = {}
+    elements = {}
+    for number, page in enumerate(document.pages):
+        for box in page._page_box.descendants():
+            element = getattr(box, "element", None)
+            if element is not None and element.tag == "figure":
+                pages.setdefault(id(element), set()).add(number)
+                elements[id(element)] = element
+    out = []
+    for key, on in pages.items():
+        if len(on) > 1:
+            caption = elements[key].find(".//figcaption")
+            text = "".join(caption.itertext()).strip() if caption is not None else "a figure"
+            out.append(text)
+    return out
