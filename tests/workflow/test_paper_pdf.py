@@ -44,8 +44,8 @@ def test_a_figure_taller_than_a_page_is_refused_not_split(tmp_path):
     which one still splits (a figure taller than the page; an image is shrunk to 200 mm, so a
     block stands for it), naming it."""
     page = (
-        '<html><body><h1>T</h1><figure class="paper-figure"><img alt="small" '
-        'style="height: 80mm; width: 10mm"><figcaption>Fig. 1. Fits.</figcaption></figure>'
+        '<html><body><h1>T</h1><figure class="paper-figure"><div style="height: 80mm; '
+        'width: 10mm"></div><figcaption>Fig. 1. Fits.</figcaption></figure>'
         '<figure class="paper-figure"><div style="height: 300mm; width: 10mm"></div>'
         "<figcaption>Fig. 2. Taller than a page.</figcaption></figure></body></html>"
     )
