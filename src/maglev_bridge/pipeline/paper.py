@@ -78,14 +78,18 @@ def write_pdf(html: str, css: str | Path, pdf: str | Path) -> int:
 
 
 def split_figures(document) -> list[str]:
-    """Captions of the ``figure`` elements that a rendered WeasyPrint document lays out on more
-    than one page."""
+    """Captions of the figures (``figure.paper-figure``; tables may run on) that a rendered
+    WeasyPrint document lays out on more than one page."""
     pages: dict[int, set[int]] = {}
     elements = {}
     for number, page in enumerate(document.pages):
         for box in page._page_box.descendants():
             element = getattr(box, "element", None)
-            if element is not None and element.tag == "figure":
+            if (
+                element is not None
+                and element.tag == "figure"
+                and "paper-figure" in (element.get("class") or "")
+            ):  # a figure; a long table (paper-table) may run over pages
                 pages.setdefault(id(element), set()).add(number)
                 elements[id(element)] = element
     out = []
