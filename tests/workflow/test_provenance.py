@@ -88,13 +88,16 @@ def test_closure_holds_every_module_an_adapter_loads(script):
 def test_every_module_is_in_some_rules_code_input():
     """Every module under src/ is in the import closure of an adapter, of a figure's registry
     modules or of the paper's notebook, so a change to any of them reruns what runs it: none
-    escapes provenance but the two command-line tools no rule runs."""
+    escapes provenance but the command-line tools no rule runs."""
     from maglev_bridge.report.registry import FIGURES
 
     roots = [*SCRIPTS.glob("*.py"), ROOT / "paper/paper.py"]
     roots += [SRC / f"maglev_bridge/report/{m}.py" for f in FIGURES.values() for m in f.modules()]
     covered = {p.resolve() for r in roots for p in (r, *prov.closure(r, SRC))}
-    tools = {"pipeline/benchmark.py", "pipeline/diff.py"}  # python -m ..., not a rule
+    tools = {  # python -m ... or the maglev-bridge command line, not a rule
+        "pipeline/benchmark.py", "pipeline/diff.py", "pipeline/cli.py", "pipeline/export.py",
+        "__main__.py",
+    }  # fmt: skip
     modules = {p.relative_to(SRC / "maglev_bridge").as_posix(): p.resolve()
                for p in (SRC / "maglev_bridge").rglob("*.py")}  # fmt: skip
     assert sorted(m for m, p in modules.items() if p not in covered) == sorted(tools)

@@ -101,14 +101,14 @@ def validate(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> dict[s
     of every model variant) or else every problem of the expanded cases and variants
     (``_case_messages``), then every bad identification entry and UQ setting (a time step
     that the runs refuse comes first, then what it means for the identification's ranges); the
-    cases are not expanded while the identified set itself is bad. Return the config
+    cases are not expanded while the identified set or an unknown's key is bad. Return the config
     unchanged."""
     from .guards import identification_messages, uq_messages
 
     messages = schema_messages(config, schema_path) or variant_messages(config, schema_path)
     if not messages:
         later = identification_messages(config, schema_path) + uq_messages(config)
-        bad_set = any("'identification.identified." in m for m in later)
+        bad_set = any("'identification.identified." in m or ".key':" in m for m in later)
         messages = ([] if bad_set else _case_messages(config)) + later
     if messages:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(messages))
