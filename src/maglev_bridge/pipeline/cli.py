@@ -326,7 +326,9 @@ def cmd_reproduce(args: argparse.Namespace) -> int:
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="maglev-bridge", description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(
+        prog="maglev-bridge", description=__doc__.split("\n\n")[0].replace("``", "")
+    )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def with_config(s: argparse.ArgumentParser) -> None:
