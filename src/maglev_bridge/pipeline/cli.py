@@ -3,9 +3,9 @@ what the config builds, a result file's contents, the paper-against-ours table, 
 modal bases out, and the whole DAG.
 
 argparse (the standard library): seven sub-commands with a few options each need nothing a
-third-party parser adds, and each command imports only what it uses, so ``list`` answers in
-about a second. A command that fails on bad input prints one line per problem, naming the key
-or the file, and exits with status 2.
+third-party parser adds, and each command imports only what it uses (``list`` answers in a
+few seconds, most of them the config's validation). A command that fails on bad input prints
+one line per problem, naming the key or the file, and exits with status 2.
 """
 
 from __future__ import annotations
@@ -116,10 +116,10 @@ def metrics_table(metrics: dict[str, Any]) -> str:
 def cmd_run(args: argparse.Namespace) -> int:
     import logging
 
-    from ..analysis.metrics import run_metrics
     from ..interaction.coupling import SimulationError
     from ..interaction.state import SINGLE
     from . import io
+    from .metrics import metrics_stage
 
     config = resolved_config(args.config, args.set)
     out = Path(args.out or RUN_DIR / f"{args.case}.npz")
@@ -131,8 +131,8 @@ def cmd_run(args: argparse.Namespace) -> int:
         return 1
     meta["command"] = {"config": args.config, "set": args.set}
     io.save_npz(out, history.arrays(), meta, compress=False, single=SINGLE)
-    metrics = run_metrics(*io.load_npz(out), config["metrics"])  # as rule metrics reads it
-    io.save_json(out.with_suffix(".json"), metrics)
+    metrics_stage(out, config["metrics"], out.with_suffix(".json"))  # rule metrics' own stage
+    metrics = io.load_json(out.with_suffix(".json"))
     print(metrics_table(metrics))
     print(f"wrote {out} and {out.with_suffix('.json')}")
     return 0
@@ -239,22 +239,28 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return 0
 
 
+def _result(folders: tuple[Path, ...], name: str) -> Path | None:
+    """``name`` in the first of ``folders`` (relative to the working directory, then to the
+    checkout) that holds it; an ``.npz`` path as given."""
+    if Path(name).suffix == ".npz":
+        return Path(name) if Path(name).is_file() else None
+    for folder in folders:
+        for base in (Path.cwd(), ROOT):
+            if (base / folder / f"{name}.npz").is_file():
+                return base / folder / f"{name}.npz"
+    return None
+
+
 def _run_file(case: str) -> Path:
     """The npz of ``case``: a path as given, else the DAG's ``results/sim/CASE.npz``, else what
     ``run`` wrote (``results/cli/CASE.npz``)."""
-    given = Path(case)
-    if given.suffix == ".npz":
-        if not given.is_file():
-            raise UsageError(f"file {case!r} does not exist")
-        return given
-    for folder in (Path("results") / "sim", RUN_DIR):
-        for base in (Path.cwd(), ROOT):
-            if (base / folder / f"{case}.npz").is_file():
-                return base / folder / f"{case}.npz"
-    raise UsageError(
-        f"no run of case {case!r} (results/sim/{case}.npz or {RUN_DIR}/{case}.npz): make it "
-        f"with `maglev-bridge reproduce results/sim/{case}.npz` or `maglev-bridge run {case}`"
-    )
+    found = _result((Path("results") / "sim", RUN_DIR), case)
+    if found is None:
+        raise UsageError(
+            f"no run of case {case!r} (results/sim/{case}.npz or {RUN_DIR}/{case}.npz): make it "
+            f"with `maglev-bridge reproduce results/sim/{case}.npz` or `maglev-bridge run {case}`"
+        )
+    return found
 
 
 def _modules(text: str) -> list[int] | None:
@@ -286,17 +292,8 @@ def cmd_export_basis(args: argparse.Namespace) -> int:
     from . import io
     from .modal_files import write_csv, write_uff
 
-    source = Path(args.model)
-    if source.suffix != ".npz":
-        source = next(
-            (
-                b / "results" / "modal" / f"{args.model}.npz"
-                for b in (Path.cwd(), ROOT)
-                if (b / "results" / "modal" / f"{args.model}.npz").is_file()
-            ),
-            source,
-        )
-    if not source.is_file():
+    source = _result((Path("results") / "modal",), args.model)
+    if source is None:
         raise UsageError(
             f"no basis of model {args.model!r} (results/modal/{args.model}.npz): "
             f"make it with `maglev-bridge reproduce results/modal/{args.model}.npz`"
@@ -304,12 +301,8 @@ def cmd_export_basis(args: argparse.Namespace) -> int:
     basis, meta = io.load_npz(source)
     if "nodes_girder" not in basis:
         raise UsageError(f"{source}: a basis of an older version (no line nodes): remake it")
-    out = Path(
-        args.out
-        or Path("results")
-        / "export"
-        / (f"{meta['model']}_basis" + (".uff" if args.format == "uff" else ""))
-    )
+    suffix = ".uff" if args.format == "uff" else ""
+    out = Path(args.out or Path("results") / "export" / f"{meta['model']}_basis{suffix}")
     (write_uff if args.format == "uff" else write_csv)(out, basis)
     print(f"wrote {out}: {len(basis['freq'])} modes of model {meta['model']} from {source}")
     return 0

@@ -108,7 +108,6 @@ def write_uff58(path: Path | str, t: np.ndarray, chans: list[Channel], case: str
     dt = time_step(t)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.unlink(missing_ok=True)  # pyuff appends to an existing file
     zero = dict.fromkeys(
         ("abscissa_len_unit_exp", "abscissa_force_unit_exp", "abscissa_temp_unit_exp",
          "ordinate_temp_unit_exp", "orddenom_spec_data_type", "orddenom_len_unit_exp",

@@ -286,9 +286,9 @@ def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list
             ctrl = build_controller(s["electromagnet"], s["controller"], train.static_force)
         except ValueError as e:  # the message starts with the key it is about
             section, _, rest = str(e).partition(".")
-            key, _, text = rest.partition(":")
-            if section in s and key.split()[0] in s[section]:
-                where = _where(config, name, section, key.split()[0])
+            words = rest.partition(":")[0].split()
+            if section in s and words and words[0] in s[section]:
+                where = _where(config, name, section, words[0])
                 out.append(f"config key '{where}': {str(e).partition(':')[2].strip() or e}")
             else:
                 out.append(f"config key '{where}': {e}")
