@@ -198,3 +198,26 @@ def test_an_edited_imported_basis_reruns_its_modes(tmp_path, bases):
     planned = snakemake_in(work, "-n", *args)
     assert "Modal extraction of model A_ext" in planned.stdout
     assert "A_basis/modes.csv" in planned.stdout
+
+
+@pytest.mark.parametrize(
+    "track, drop_springs, says",
+    [
+        ("none", False, "config key 'models.A_ext.track': 'none', but"),
+        ("f_rail", True, "an F-rail basis needs its fastener springs"),
+    ],
+)
+def test_a_track_option_the_file_contradicts_is_refused(tmp_path, bases, track, drop_springs, says):
+    """Rule modal's reading of an imported basis (``modal.variant_basis``): a model declared
+    without the F-rail on a file with rail lines, and an F-rail file without fastener springs
+    (the rail-pad dashpots need them), are refused with the reason."""
+    from maglev_bridge.pipeline.modal import variant_basis
+
+    mf.write_csv(tmp_path / "A", bases["A"])
+    if drop_springs:
+        (tmp_path / "A" / "springs.csv").unlink()
+    entry = {"basis": str(tmp_path / "A"), "output": {"line": 0, "x": 12.5}, "length": 25.0,
+             "track": track}  # fmt: skip
+    with pytest.raises(mf.BasisFileError) as e:
+        variant_basis({"model": entry}, {"f_max": 150.0, "local_energy_share": 0.5}, "A_ext")
+    assert says in str(e.value)
