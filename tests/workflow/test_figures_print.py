@@ -61,3 +61,27 @@ def test_a_tick_outside_the_view_is_not_drawn_text():
     fig.tight_layout()
     assert layout.text_overlaps(fig) == []
     plt.close(fig)
+
+
+def test_a_log_axis_of_any_span_is_labelled_without_overlap():
+    """``plotting.finish`` labels a log axis legibly whatever its span: a sweep of two speeds
+    on model B only spans a factor 1.24 (0.0164-0.0203 m/s^2, the smoke sweep that CI runs),
+    where matplotlib's log locator falls back to a tick every 0.0005; at least two labels
+    remain on every axis so the scale can be read."""
+    from maglev_bridge.report.plotting import finish
+
+    for lo, hi in ((0.0164, 0.0203), (1.0, 1.05), (0.9, 1.1), (0.03, 0.2), (0.01, 3.0),
+                   (1e-3, 10.0)):  # fmt: skip
+        fig, axes = plt.subplots(6, 1, figsize=(7.4, 6 * 1.75), sharex=True)
+        for ax in axes:
+            ax.plot([90.0, 100.0], [lo, hi], marker="o")
+            ax.set_yscale("log")
+            ax.set_ylabel("max [m/s$^2$]")  # the sweep's ylabel
+        finish(fig)
+        assert layout.problems(fig) == [], (lo, hi)  # draws the figure first
+        for ax in axes:
+            y0, y1 = sorted(ax.get_ylim())
+            drawn = [t for t in ax.get_yticklabels()
+                     if t.get_text() and y0 <= t.get_position()[1] <= y1]  # fmt: skip
+            assert len(drawn) >= 2, ((lo, hi), [t.get_text() for t in drawn])
+        plt.close(fig)

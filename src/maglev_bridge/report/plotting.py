@@ -12,7 +12,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
-from matplotlib.ticker import LogFormatterSciNotation, LogLocator, NullFormatter  # noqa: E402
+from matplotlib.ticker import (  # noqa: E402
+    FormatStrFormatter,
+    LogFormatterSciNotation,
+    LogLocator,
+    MaxNLocator,
+    NullFormatter,
+)
 
 LINE_STYLES = ("-", "--", (0, (1, 1)), "-.")
 PHASE_COLOURS = {"entering": "tab:green", "covering": "0.6", "leaving": "tab:purple"}
@@ -21,16 +27,30 @@ PHASE_COLOURS = {"entering": "tab:green", "covering": "0.6", "leaving": "tab:pur
 def finish(fig: Figure, rect: tuple[float, float, float, float] = (0, 0, 1, 1)) -> Figure:
     """Lay a figure out for print: axes far enough apart that the tick labels of neighbours
     do not meet, and a log axis of under two decades labelled at 1, 2 and 5 per decade only
-    (matplotlib labels every minor tick there)."""
+    (matplotlib labels every minor tick there), or, where fewer than two of those fall in
+    view, at three or four plain round values (matplotlib then falls back to a tick every
+    few per mille of the value)."""
     for ax in fig.axes:
         for axis, scale, (lo, hi) in ((ax.xaxis, ax.get_xscale(), ax.get_xlim()),
                                       (ax.yaxis, ax.get_yscale(), ax.get_ylim())):  # fmt: skip
-            if scale == "log" and 0 < lo < hi < 100 * lo:  # under two decades: crowded minors
+            lo, hi = min(lo, hi), max(lo, hi)
+            if scale != "log" or not 0 < lo < hi < 100 * lo:  # two decades up: matplotlib's
+                continue
+            axis.set_minor_formatter(NullFormatter())
+            if len(_round_values_in(lo, hi)) >= 2:
                 axis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
                 axis.set_major_formatter(LogFormatterSciNotation(labelOnlyBase=False))
-                axis.set_minor_formatter(NullFormatter())
+            else:  # a narrow log axis reads as a linear one
+                axis.set_major_locator(MaxNLocator(nbins=3, steps=[1, 2, 2.5, 5, 10]))
+                axis.set_major_formatter(FormatStrFormatter("%.3g"))
     fig.tight_layout(rect=rect, h_pad=1.2, w_pad=1.2)
     return fig
+
+
+def _round_values_in(lo: float, hi: float) -> list[float]:
+    """The values 1, 2 and 5 times a power of ten within [lo, hi] (0 < lo < hi)."""
+    decades = range(int(np.floor(np.log10(lo))), int(np.ceil(np.log10(hi))) + 1)
+    return [m * 10.0**k for k in decades for m in (1, 2, 5) if lo <= m * 10.0**k <= hi]
 
 
 def _decorate(ax, panel: dict) -> None:
