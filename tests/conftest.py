@@ -2,6 +2,7 @@
 the default configuration, the paper's reported values, the modal bases of models A and B, the
 default runs, and the comparison table of the up-to-date default DAG."""
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -16,6 +17,24 @@ from maglev_bridge.structure.bridge import model_basis
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "workflow" / "config" / "config.yaml"
+
+
+SLURM = os.environ.get("MAGLEV_SLURM") == "1"  # opt in (CI does): tests/workflow/test_slurm.py
+
+
+@pytest.fixture(scope="session", autouse=SLURM)
+def slurm_cluster():
+    """The one-node SLURM cluster (workflow/slurm/setup.sh), up from the session's start to its
+    end when SLURM tests are on. Every snakemake start imports the SLURM executor plugin, which
+    asks ``scontrol show config``; with scontrol installed and no controller answering it
+    waits out a 10 s timeout. Stopped after the SLURM module, the cluster cost every later
+    workflow test 9 s a snakemake start (the suite took 16 min instead of 8.6 on one machine)."""
+    setup = subprocess.run(
+        ["bash", str(ROOT / "workflow/slurm/setup.sh")], capture_output=True, text=True, timeout=600
+    )
+    assert setup.returncode == 0, setup.stdout[-2000:] + setup.stderr[-2000:]
+    yield
+    subprocess.run(["bash", str(ROOT / "workflow/slurm/stop.sh")], timeout=120)
 
 
 @pytest.fixture(scope="session")

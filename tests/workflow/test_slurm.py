@@ -86,23 +86,13 @@ def assert_same(a: dict[str, float], b: dict[str, float]) -> None:
 
 
 @pytest.fixture(scope="module")
-def cluster():
-    setup = subprocess.run(
-        ["bash", str(ROOT / "workflow/slurm/setup.sh")], capture_output=True, text=True, timeout=600
-    )
-    assert setup.returncode == 0, setup.stdout[-2000:] + setup.stderr[-2000:]
-    yield
-    subprocess.run(["bash", str(ROOT / "workflow/slurm/stop.sh")], timeout=120)
-
-
-@pytest.fixture(scope="module")
 def local_results(tmp_path_factory):
     path = scratch(tmp_path_factory.mktemp("runs") / "local")
     run(path, "local")
     return numbers(path)
 
 
-def test_sweep_through_slurm_matches_local(cluster, tmp_path, local_results):
+def test_sweep_through_slurm_matches_local(slurm_cluster, tmp_path, local_results):
     path = scratch(tmp_path / "slurm")
     output = run(path, "slurm")
     # modal A, B, the kernel's compilation, one grouped job for both simulations,
