@@ -221,3 +221,27 @@ def test_a_track_option_the_file_contradicts_is_refused(tmp_path, bases, track, 
     with pytest.raises(mf.BasisFileError) as e:
         variant_basis({"model": entry}, {"f_max": 150.0, "local_energy_share": 0.5}, "A_ext")
     assert says in str(e.value)
+
+
+def test_an_imported_basis_outside_the_cut_off_is_refused_or_its_end_logged(
+    tmp_path, bases, caplog
+):
+    """``modal.f_max`` below the file's first mode leaves no mode: refused naming the key and
+    the file's lowest frequency (it was an IndexError); a file ending below ``f_max`` runs on
+    what it has, with a warning and the highest mode in the basis' meta."""
+    from maglev_bridge.pipeline.modal import variant_basis
+
+    mf.write_csv(tmp_path / "A", bases["A"])
+    entry = {"basis": str(tmp_path / "A"), "output": {"line": 0, "x": 12.5}, "length": 25.0,
+             "track": "f_rail"}  # fmt: skip
+    first, top = float(bases["A"]["freq"][0]), float(bases["A"]["freq"][-1])
+    with pytest.raises(mf.BasisFileError) as e:
+        variant_basis({"model": entry}, {"f_max": 0.5 * first, "local_energy_share": 0.5}, "X")
+    assert f"config key 'modal.f_max': {0.5 * first:g} Hz is below the lowest mode" in str(e.value)
+    assert f"({first:.2f} Hz)" in str(e.value)
+    with caplog.at_level("WARNING", logger="maglev_bridge"):
+        basis, meta = variant_basis({"model": entry}, {"f_max": 2 * top, "local_energy_share": 0.5},
+                                    "X")  # fmt: skip
+    assert meta["highest_mode_hz"] == pytest.approx(top, rel=1e-15)
+    assert len(basis["freq"]) == len(bases["A"]["freq"])
+    assert f"ends at {top:.2f} Hz, below modal.f_max = {2 * top:g} Hz" in caplog.text

@@ -112,7 +112,8 @@ def imported_basis(
 ) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     """(basis, meta) of a model entry naming an imported basis: its modes up to ``f_max``;
     a track option that the file contradicts (``f_rail`` without rail lines or fastener
-    springs, ``none`` with rail lines) is refused."""
+    springs, ``none`` with rail lines) or an ``f_max`` below its first mode is refused, and a
+    file that ends below ``f_max`` is logged as a warning (meta ``highest_mode_hz``)."""
     from .modal_files import BasisFileError, read
 
     basis = read(entry["basis"], entry["output"], entry["length"])
@@ -127,13 +128,29 @@ def imported_basis(
             f"{entry['basis']}: an F-rail basis needs its fastener springs (springs.csv, or the "
             "UFF groups 'springs upper' / 'springs lower') for track.fastener_damping"
         )
-    keep = basis["freq"] <= modal_cfg["f_max"]
+    keep, top = basis["freq"] <= modal_cfg["f_max"], float(basis["freq"].max())
+    if not keep.any():
+        raise BasisFileError(
+            f"config key 'modal.f_max': {modal_cfg['f_max']:g} Hz is below the lowest mode of "
+            f"{entry['basis']} ({basis['freq'][0]:.2f} Hz): no mode to keep (allowed range "
+            f"[{basis['freq'][0]:.2f}, 1000])"
+        )
+    if top < modal_cfg["f_max"]:
+        log.warning(
+            "model %s: %s ends at %.2f Hz, below modal.f_max = %g Hz: its runs lack "
+            "the modes between",
+            model,
+            entry["basis"],
+            top,
+            modal_cfg["f_max"],
+        )
     basis = basis | {k: basis[k][..., keep] for k in PER_MODE}
     log.info(
         "model %s: %d imported modes <= %.0f Hz from %s; f1 = %.3f Hz",
         model, int(keep.sum()), modal_cfg["f_max"], entry["basis"], basis["freq"][0],
     )  # fmt: skip
     meta = {"model": model, "element_counts": {"total": 0}, "n_nodes": len(basis["nodes"]),
-            "imported": entry["basis"], "f_max": modal_cfg["f_max"], "model_entry": entry,
+            "imported": entry["basis"], "f_max": modal_cfg["f_max"], "highest_mode_hz": top,
+            "model_entry": entry,
             "local_energy_share": modal_cfg["local_energy_share"]}  # fmt: skip
     return basis, meta
