@@ -81,10 +81,10 @@ def resolved_config(configs: list[str], sets: list[str]) -> dict[str, Any]:
 
 def run_case_in_process(config: dict[str, Any], name: str):
     """(histories, meta) of case ``name`` of ``config``, made as the DAG's modal and simulate
-    jobs make them (``modal.variant_basis``, ``runner.run_case``)."""
-    from ..interaction.runner import run_case
+    jobs make them (``modal.variant_basis``, ``simulate.case_run``)."""
     from .cases import case_sections, expand, modal_sections
     from .modal import variant_basis
+    from .simulate import case_run
 
     variants, cases = expand(config)
     if name not in cases:
@@ -93,9 +93,7 @@ def run_case_in_process(config: dict[str, Any], name: str):
     modal = {k: config["modal"][k] for k in ("f_max", "local_energy_share")}
     basis, basis_meta = variant_basis(modal_sections(config, variants, case["model"]), modal,
                                       case["model"])  # fmt: skip
-    history, meta = run_case(basis, case, case_sections(config, variants, case), name)
-    meta["mesh"] = basis_meta.get("element_counts")
-    return history, meta
+    return case_run(basis, basis_meta, case, case_sections(config, variants, case), name)
 
 
 OUTPUTS = ROOT / "workflow" / "schemas" / "outputs.yaml"  # every result key, unit, meaning

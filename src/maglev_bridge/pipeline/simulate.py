@@ -22,11 +22,22 @@ def simulate_stage(
 ) -> dict[str, Any]:
     """Coupled run of one case (``runner.run_case``), written to ``npz``; an unstable or failed
     run writes nothing."""
-    basis, basis_meta = io.load_npz(modal_npz)
-    result, meta = run_case(basis, case, sections, name)
-    meta["mesh"] = basis_meta.get("element_counts")
+    result, meta = case_run(*io.load_npz(modal_npz), case, sections, name)
     io.save_npz(npz, result.arrays(), meta, compress=False, single=SINGLE)
     return meta
+
+
+def case_run(
+    basis: dict[str, Any],
+    basis_meta: dict[str, Any],
+    case: dict[str, Any],
+    sections: dict[str, dict[str, Any]],
+    name: str,
+):
+    """(histories, meta) of one coupled run on ``basis`` (``runner.run_case``), the meta
+    naming the basis' mesh: what rule simulate writes and ``maglev-bridge run`` shows."""
+    history, meta = run_case(basis, case, sections, name)
+    return history, meta | {"mesh": basis_meta.get("element_counts")}
 
 
 def compile_stage(sections: dict[str, dict[str, Any]], marker: str | Path) -> float:
