@@ -175,7 +175,7 @@ BAD = {
     ),
     "gains below the levitation stiffness": (
         "controller: {kp: 3000.0}",
-        "config key 'controller.kp': controller.kp = 3000.0 A/m must exceed i0/c0 = 3185 A/m",
+        "config key 'controller.kp': 3000.0 A/m must exceed i0/c0 = 3185 A/m",
     ),
     "variant with an integral gain too high": (
         "variants: {A_ki: {base: A, controller: {ki: 1.0e+5}}}",

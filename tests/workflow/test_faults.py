@@ -104,7 +104,7 @@ BAD_CONFIGS = {
     "coarse dt": ("simulation: {dt: 0.002}\n", "config key 'simulation.dt': 0.002 s is above"),
     "gains below the levitation stiffness": (
         "controller: {kp: 3000.0}\n",
-        "config key 'controller.kp': controller.kp = 3000.0 A/m must exceed i0/c0",
+        "config key 'controller.kp': 3000.0 A/m must exceed i0/c0",
     ),
     "variant with a string": (
         "variants: {Ax: {base: A, track: {k_support: stiff}}}\n"

@@ -12,6 +12,7 @@ from typing import Any
 
 from ..analysis.compare import MEASURES
 from ..analysis.identification import set_key
+from ..errors import ParameterError
 from ..interaction import timestep
 from ..interaction.stability import coupled_poles
 from ..structure.bridge import geometry_problems
@@ -284,14 +285,9 @@ def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list
         try:
             train = build_train(s["train"])
             ctrl = build_controller(s["electromagnet"], s["controller"], train.static_force)
-        except ValueError as e:  # the message starts with the key it is about
-            section, _, rest = str(e).partition(".")
-            words = rest.partition(":")[0].split()
-            if section in s and words and words[0] in s[section]:
-                where = _where(config, name, section, words[0])
-                out.append(f"config key '{where}': {str(e).partition(':')[2].strip() or e}")
-            else:
-                out.append(f"config key '{where}': {e}")
+        except ParameterError as e:  # it names its section and key
+            section, _, key = e.key.partition(".")
+            out.append(f"config key '{_where(config, name, section, key)}': {e.reason}")
             continue
         p = coupled_poles(train, ctrl)
         if not p.stable:

@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 from numba import njit
 
+from ..errors import ParameterError
 from .magnet import force_constant, linear_coefficients, rated_current
 
 
@@ -114,8 +115,9 @@ def build_controller(
         f0=static_force,
     )
     if ctrl.levitation_stiffness <= 0:
-        raise ValueError(
-            f"controller.kp = {ctrl.kp} A/m must exceed i0/c0 = {i0 / c0:.0f} A/m "
-            "for a positive levitation stiffness"
+        raise ParameterError(
+            "controller.kp",
+            f"{ctrl.kp} A/m must exceed i0/c0 = {i0 / c0:.0f} A/m for a positive levitation "
+            "stiffness",
         )
     return ctrl

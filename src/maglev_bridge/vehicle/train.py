@@ -20,6 +20,8 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ParameterError
+
 G_ACC = 9.81  # m/s^2
 MODULE_DOFS = ("Z_c", "Z_s", "theta_s")  # car-body share, frame pair bounce, frame pair pitch
 N_DOF = len(MODULE_DOFS)
@@ -75,7 +77,8 @@ def build_train(train: dict[str, Any]) -> Train:
     a = np.column_stack([np.ones(2), -np.ones(2), -x_springs])  # (2 springs, N_DOF)
     n_modules = train["n_vehicles"] * train["modules_per_vehicle"]
     if n * ls > pitch + 1e-12:
-        raise ValueError(f"train.l_s: {n} magnets of {ls} m exceed the module pitch {pitch} m")
+        reason = f"{n} magnets of {ls} m exceed the module pitch {pitch} m"
+        raise ParameterError("train.l_s", reason)
     return Train(
         M=np.diag([train["M_cb"], train["M_sb"], train["J_sb"]]),
         C=train["C_b"] * a.T @ a,
