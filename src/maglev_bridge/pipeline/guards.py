@@ -64,15 +64,12 @@ def _imported_messages(
 
 
 def _ordering_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
-    """Cross-field rules the schema cannot state, each naming its key: the two low-pass
-    cut-offs, every spectrum band and the gap limits ascending; the rated gap within the gap
-    limits (for every variant's ``electromagnet.c0``); the modal cut-off at or above the
-    highest low-pass cut-off (the 80 Hz rows need the modes below it); positions on a span
-    (diaphragms, bearings) unique."""
+    """Cross-field rules the schema cannot state, each naming its key: every spectrum band
+    and the gap limits ascending; the rated gap within the gap limits (for every variant's
+    ``electromagnet.c0``); the modal cut-off at or above the higher low-pass cut-off (the
+    80 Hz rows need the modes below it); positions on a span (diaphragms, bearings) unique."""
     out = []
-    low, high = config["metrics"]["lowpass"]
-    if not low < high:
-        out.append(f"config key 'metrics.lowpass': [{low}, {high}] must ascend ([low, high] Hz)")
+    high = config["metrics"]["lowpass"][1]  # the schema fixes both (the result keys' names)
     for group in ("acc_bands", "force_bands"):
         for name, (lo, hi) in config["metrics"][group].items():
             if not lo < hi:
