@@ -27,8 +27,9 @@ def slurm_cluster():
     """The one-node SLURM cluster (workflow/slurm/setup.sh), up from the session's start to its
     end when SLURM tests are on. Every snakemake start imports the SLURM executor plugin, which
     asks ``scontrol show config``; with scontrol installed and no controller answering it
-    waits out a 10 s timeout. Stopped after the SLURM module, the cluster cost every later
-    workflow test 9 s a snakemake start (the suite took 16 min instead of 8.6 on one machine)."""
+    waits out a 10 s timeout. On a machine where slurm was installed and stopped before the
+    session, that cost every workflow test 9 s a snakemake start (the suite took 16.0 min
+    instead of 8.6 here); on a fresh machine scontrol is absent until this fixture installs it."""
     setup = subprocess.run(
         ["bash", str(ROOT / "workflow/slurm/setup.sh")], capture_output=True, text=True, timeout=600
     )
@@ -188,9 +189,8 @@ LADDER = ("closed_form", "physics", "reproduction", "workflow")  # the rungs, in
 
 def pytest_collection_modifyitems(items):
     """The verification ladder: every test is marked with its rung (its directory) and runs
-    rung by rung, closed forms first. The SLURM scale-out test runs last: once slurm is
-    installed and its daemons stopped, every Snakemake start waits ~10 s for `scontrol` (the
-    slurm executor plugin asks it at import), which would slow every later workflow test."""
+    rung by rung, closed forms first, the SLURM scale-out test last (it is the slowest and
+    needs nothing after it; ``slurm_cluster`` keeps scontrol answering all session)."""
     for item in items:
         rung = Path(item.path).parent.name
         if rung in LADDER:
