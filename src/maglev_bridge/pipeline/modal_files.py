@@ -113,7 +113,6 @@ def write_uff(path: Path | str, basis: dict[str, np.ndarray]) -> None:
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.unlink(missing_ok=True)
     nodes, shapes = node_tables(basis)
     nodes = nodes.drop_duplicates("node")
     none = np.zeros(len(nodes), dtype=int)  # co-ordinate systems and colours: the global, 0
