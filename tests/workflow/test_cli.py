@@ -61,10 +61,19 @@ def test_run_takes_a_config_file_and_set_values(tmp_path):
         (["export", "A_100", "--modules", "0"], "the train has modules 1-15"),
     ],
 )
-def test_bad_input_is_refused_in_one_line_naming_it(args, says):
-    done = cli(*args)
-    assert done.returncode == 2
-    assert says in done.stderr and "Traceback" not in done.stderr
+def test_bad_input_is_refused_in_one_line_naming_it(args, says, capsys, monkeypatch):
+    """In this process (``cli.main``, the console script's entry; the other tests run the
+    script itself): exit status 2 and the message, and no exception escapes (a traceback)."""
+    from maglev_bridge.pipeline.cli import main
+
+    monkeypatch.chdir(ROOT)
+    try:
+        status = main(list(args))
+    except SystemExit as e:  # argparse's own refusals
+        status = e.code
+    err = capsys.readouterr().err
+    assert status == 2, err
+    assert says in err
 
 
 def test_list_names_every_case_study_and_figure(config):
