@@ -245,3 +245,10 @@ def test_an_imported_basis_outside_the_cut_off_is_refused_or_its_end_logged(
     assert meta["highest_mode_hz"] == pytest.approx(top, rel=1e-15)
     assert len(basis["freq"]) == len(bases["A"]["freq"])
     assert f"ends at {top:.2f} Hz, below modal.f_max = {2 * top:g} Hz" in caplog.text
+    caplog.clear()
+    with caplog.at_level("WARNING", logger="maglev_bridge"):  # at the ends: kept, no warning
+        lowest, _ = variant_basis({"model": entry}, {"f_max": first, "local_energy_share": 0.5},
+                                  "X")  # fmt: skip
+        whole, _ = variant_basis({"model": entry}, {"f_max": top, "local_energy_share": 0.5}, "X")
+    assert len(lowest["freq"]) == 1 and len(whole["freq"]) == len(bases["A"]["freq"])
+    assert "ends at" not in caplog.text

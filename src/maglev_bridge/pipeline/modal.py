@@ -137,8 +137,8 @@ def imported_basis(
         )
     if top < modal_cfg["f_max"]:
         log.warning(
-            "model %s: %s ends at %.2f Hz, below modal.f_max = %g Hz: its runs lack "
-            "the modes between",
+            "model %s: %s ends at %.2f Hz, below modal.f_max = %g Hz: its runs have no modes "
+            "between the two",
             model,
             entry["basis"],
             top,
