@@ -41,6 +41,7 @@ def beam(n_modes):
         "output_line": np.array(0),
         "output_x": np.array(L / 2),
         "length": np.array(L),
+        "spring_delta": np.zeros((0, len(freq))),
     } | res.static_flexibility(mesh, nodes, {"loaded": nodes, "girder": nodes})
     return mesh, reduce(K, free), reduce(M, free), free, basis, np.arange(n_modes)
 
@@ -104,14 +105,10 @@ def _rows(table, track, x):
     return table[k] * (1 - w)[:, None] + table[k + 1] * w[:, None]
 
 
-def test_moving_force_static_correction_against_direct_fe():
-    """A force crossing the beam at 27.8 m/s. Direct FE: Newmark on every DOF. Three modes
-    (7, 28, 63 Hz) with the static correction: the mid-span deflection and its 20 Hz low-passed
-    acceleration (the mode-acceleration method) within 1e-4 of the direct solution's peak
-    (measured 2.9e-5 and 3.2e-5); without the correction 2.2e-3 and 7.7e-3. The acceleration is
-    compared clear of the filter's first and last 0.1 s (its edge transients are the same for
-    every model and not the physics tested)."""
-    speed, dt = 27.78, 2e-4
+def crossing(force, truncations, dt=2e-4, speed=27.78, augmented_f_max=0.0):
+    """A force ``force(t)`` [N] crossing the beam at ``speed``: the mid-span deflection and
+    acceleration of a direct FE integration (Newmark on every DOF) and, per truncation, the
+    outputs of three kept modes (7, 28, 63 Hz) integrated as the kernel does."""
     _, K, M, free, basis, modes = beam(3)
     n_steps = int(L / speed / dt)
     n = N_EL + 1
@@ -123,29 +120,42 @@ def test_moving_force_static_correction_against_direct_fe():
     def nodal_load(t):  # consistent nodal loads of the downward force, upward positive DOFs
         N = line_shape(identity, "girder", 0, np.array([speed * t]), np.arange(2 * n))[0]
         p = np.zeros(len(free))
-        p[where[ok]] = -FORCE * N[ok]
+        p[where[ok]] = -force(t) * N[ok]
         return p
 
     direct = Newmark(M.toarray(), np.zeros(M.shape), K.toarray(), dt)
     t, u, _, a = integrate(direct, nodal_load, np.zeros(len(free)), np.zeros(len(free)), n_steps)
-    exact_disp, exact_acc = -u[mid], -a[mid]
     out = {}
-    for truncation in ("none", "static"):
+    for truncation in truncations:
         track = modal_track(
             basis, modes, {"zeta": 0.0, "f_pair": [7, 70]}, 0.8, 0.01, "point",
-            truncation=truncation,
+            truncation=truncation, augmented_f_max=augmented_f_max,
         )  # fmt: skip
-        scheme = Newmark(np.ones(3), np.zeros(3), track.omega**2, dt)
+        m = len(track.omega)
+        scheme = Newmark(np.ones(m), np.zeros(m), track.omega**2, dt)
 
         def load(t, track=track):
-            return -track.shapes_at(np.array([speed * t]))[0] * FORCE
+            return -track.shapes_at(np.array([speed * t]))[0] * force(t)
 
-        t, q, _, qdd = integrate(scheme, load, np.zeros(3), np.zeros(3), n_steps)
-        h = History(t, speed * t, q, qdd, np.full((1, len(t)), FORCE), *[np.zeros(0)] * 9,
+        t, q, _, qdd = integrate(scheme, load, np.zeros(m), np.zeros(m), n_steps)
+        forces = np.array([force(ti) for ti in t])[None]
+        h = History(t, speed * t, q, qdd, forces, *[np.zeros(0)] * 9,
                     residual_disp=np.zeros((0, len(t))))  # fmt: skip
-        if truncation == "static":  # what the kernel accumulates: R(out, x(t)) F
-            h = h._replace(residual_disp=track.residual_output("bridge", speed * t)[None] * FORCE)
+        if truncation != "none":  # what the kernel accumulates: R(out, x(t)) F
+            h = h._replace(residual_disp=track.residual_output("bridge", speed * t)[None] * forces)
         out[truncation] = output_histories(track, h, dt, 1)
+    return -u[mid], -a[mid], out
+
+
+def test_moving_force_static_correction_against_direct_fe():
+    """A constant force crossing the beam at 27.8 m/s. Three modes (7, 28, 63 Hz) with the
+    static correction: the mid-span deflection and its 20 Hz low-passed acceleration (the
+    mode-acceleration method) within 1e-4 of the direct solution's peak (measured 2.9e-5 and
+    3.2e-5); without the correction 2.2e-3 and 7.7e-3. The acceleration is compared clear of
+    the filter's first and last 0.1 s (its edge transients are the same for every model and
+    not the physics tested)."""
+    dt = 2e-4
+    exact_disp, exact_acc, out = crossing(lambda t: FORCE, ("none", "static"), dt)
     peak = exact_disp.max()
     err = {k: np.abs(v["bridge_disp"] - exact_disp).max() / peak for k, v in out.items()}
     assert err["static"] < 1e-4 < 1e-3 < err["none"]
@@ -156,3 +166,65 @@ def test_moving_force_static_correction_against_direct_fe():
         for k, v in out.items()
     }
     assert acc_err["static"] < 1e-4 < 1e-3 < acc_err["none"]
+
+
+def test_moving_harmonic_force_augmented_against_direct_fe():
+    """A force pulsating at 90 Hz crossing the beam: the left-out modes that move the mid-span
+    (n = 5, 7: 178 and 350 Hz) respond at 1.34 and 1.07 times their static share, which the
+    static correction cannot supply (3.7e-2 of the direct FE peak deflection; no correction
+    0.17). With the pseudo-modes below a cut-off as modal co-ordinates (modal-truncation
+    augmentation) the error falls as the cut-off rises: measured 2.1e-3 (250 Hz), 3.1e-4
+    (400 Hz), 3.2e-6 (2 kHz, nearly every left-out mode the point load reaches)."""
+    errors = {}
+    for f_cut in (250.0, 400.0, 2000.0):
+        exact_disp, _, out = crossing(
+            lambda t: FORCE * np.sin(2 * np.pi * 90.0 * t), ("none", "static", "augmented"),
+            augmented_f_max=f_cut,
+        )  # fmt: skip
+        peak = np.abs(exact_disp).max()
+        err = {k: np.abs(v["bridge_disp"] - exact_disp).max() / peak for k, v in out.items()}
+        assert 1e-2 < err["static"] < err["none"]
+        errors[f_cut] = err["augmented"]
+    assert 1e-3 < errors[250.0] < 1e-2 and errors[400.0] < 1e-3 and errors[2000.0] < 1e-5
+
+
+def test_pseudo_modes_bound_the_left_out_modes_and_sum_to_the_static_correction():
+    """Three of 100 modes kept (7, 28, 63 Hz). The pseudo-modes are Rayleigh-Ritz
+    approximations of the left-out modes, so the j-th lies at or above the j-th left-out mode
+    (Poincare separation; checked below 1 kHz); a point load along the whole beam makes the
+    first ones close (measured: 114.196 Hz against 114.196). Their stiffness is I by construction
+    (1e-9), and however many move into modal co-ordinates, their static share plus the
+    quasi-static rest is the static correction B B^T (1e-9)."""
+    _, _, _, _, basis, modes = beam(3)
+    damping = {"zeta": 0.0, "f_pair": [7, 70]}
+    static = modal_track(basis, modes, damping, 0.8, 0.01, "point", truncation="static")
+    left_out = basis["freq"][3:]
+    B = static.residual_table
+    table_of = _table_of(basis)
+    R = res.residual(basis, "loaded", "girder", modes)
+    omega, E, P = res.pseudo_modes(res.residual_inertia(basis, "girder", modes), B,
+                                   table_of(np.eye(len(R))))  # fmt: skip
+    freq = omega / (2 * np.pi)
+    low = freq < 1000.0  # above, K^-1 M K^-1 holds them to ~1e-5 (it is ~omega^-4 small)
+    assert low.sum() >= 5
+    assert np.all(freq[low] >= left_out[: low.sum()] * (1 - 1e-9))
+    assert freq[0] == pytest.approx(left_out[0], rel=1e-3)
+    assert np.abs(P.T @ R @ P - np.eye(len(omega))).max() < 1e-9
+    full = B @ B.T
+    for f_cut in (150.0, 400.0, 2000.0):
+        track = modal_track(basis, modes, damping, 0.8, 0.01, "point", truncation="augmented",
+                            augmented_f_max=f_cut)  # fmt: skip
+        assert track.n_pseudo == int(np.sum(freq < f_cut)) > 0
+        pseudo = track.table[:, 3:] / track.omega[3:]
+        ours = pseudo @ pseudo.T + track.residual_table @ track.residual_table.T
+        assert np.abs(ours - full).max() < 1e-9 * np.abs(full).max()
+
+
+def _table_of(basis):
+    """The magnet table T V of nodal line shapes V (point loads, 0.01 m step)."""
+
+    def table_of(V):
+        nodal = nodal_line("girder", basis["x_girder"], V)
+        return shape_table(nodal, "girder", 0, np.arange(V.shape[1]), 0.8, 0.01, "point")[2]
+
+    return table_of

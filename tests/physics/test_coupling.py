@@ -33,10 +33,12 @@ def test_crawl_speed_gives_the_static_deflection(config, bases, sections, vehicl
     mid-span deflections equal the static FE ones. Measured with the static correction: girder
     -0.005 to -0.009 %, rail -0.06 % (a trace of dynamics at 2 m/s). The quasi-static run takes
     dt = 2 ms, which the period-error guard (written for the dynamics) would refuse, so the
-    guard is opened for it."""
+    guard is opened for it, and the static correction (the pseudo-modes' dynamics, to 400 Hz,
+    is what 2 ms cannot resolve and a crawl does not excite)."""
     train, _ = vehicle
     guard = sections["simulation"]["dt_guard"] | {"period_error": 1.0}
     crawl = with_simulation(sections, dt=2e-3, free_vibration=0.0, dt_guard=guard)
+    crawl = crawl | {"modal": {"truncation": "static"}}
     r, _ = run_case(bases[model], {"model": model, "speed_kmh": 7.2}, crawl, f"crawl_{model}")
     static = uniform_load_deflection(config, model, 4 * train.static_force / train.module_pitch)
     assert r["bridge_disp"].max() == pytest.approx(static["girder"], rel=3e-3)
@@ -120,7 +122,10 @@ def cutoff_values(basis, case, sections, truncation, name, metrics_cfg):
     sim = sections["simulation"]
     if basis["freq"].max() > 300.0:
         sim = sim | {"dt_guard": sim["dt_guard"] | {"period_error": 0.05}}
-    run_with = sections | {"modal": {"truncation": truncation}, "simulation": sim}
+    modal = {"truncation": truncation}
+    if truncation == "augmented":
+        modal["augmented_f_max"] = sections["modal"]["augmented_f_max"]
+    run_with = sections | {"modal": modal, "simulation": sim}
     run, meta = run_case(basis, case, run_with, name)
     m = run_metrics(run, meta, metrics_cfg)
     return {k: m[k] for k in CUTOFF_ROWS if k in m and np.isfinite(m[k])}
@@ -133,37 +138,42 @@ def wide_bases(config):
     return {m: model_basis(config, m, REFERENCE_F_MAX, share) for m in "AB"}
 
 
-IDENTIFIED_A_CUTOFF = pytest.mark.xfail(
+IDENTIFIED_A_STATIC = pytest.mark.xfail(
     strict=True,
-    reason="the identified set's point loads (eq. 7 as printed) on the F-rail excite its modes "
-    "between 150 and 250 Hz dynamically, which no static correction supplies: 150 Hz + static "
+    reason="the identified set's point loads (eq. 7 as printed) on the F-rail drive its modes "
+    "between 150 and 400 Hz dynamically, which no static correction supplies: 150 Hz + static "
     "against 500 Hz + static, rail 80 Hz +1.9 % (1.227 vs 1.204 m/s^2), force std -2.1 % "
-    "(123.1 vs 125.7 N), bridge 80 Hz +1.2 % (0.1315 vs 0.1300). 250 Hz + static is within "
-    "0.8 % on every row; with spread loads the same set is within 0.9 % at 150 Hz (README "
-    "'Modal truncation').",
+    "(123.1 vs 125.7 N), bridge 80 Hz +1.2 % (0.1315 vs 0.1300); the augmentation (the test's "
+    "'augmented' cases) supplies them (README 'Modal truncation').",
 )
 
 
 @pytest.mark.parametrize(
-    "which, model",
-    [("default", "A"), ("default", "B"), pytest.param("identified", "A", marks=IDENTIFIED_A_CUTOFF),
-     ("identified", "B")],
+    "which, model, truncation",
+    [("default", "A", "static"), ("default", "B", "static"),
+     pytest.param("identified", "A", "static", marks=IDENTIFIED_A_STATIC),
+     ("identified", "B", "static"),
+     ("default", "A", "augmented"), ("default", "B", "augmented"),
+     ("identified", "A", "augmented"), ("identified", "B", "augmented")],
 )  # fmt: skip
-def test_static_correction_converges_the_cut_off(config, bases, wide_bases, identified_bases,
-                                                 which, model):  # fmt: skip
-    """A 150 Hz basis with the static correction (residual flexibility of the modes left out)
-    is within 1 % of the 500 Hz basis with it, on the 80 Hz peaks and on the force metrics the
-    force rows read (std, the 1.7 Hz and 55-75 Hz peak amplitudes). The reference keeps the
-    correction because a point load on the Timoshenko girder (identified B) has a local shear
-    deflection that moves with it, which modes to 500 Hz alone miss: without the correction the
-    500 Hz run is 2.0 % lower there (0.0293 vs 0.0299 m/s^2), with it 150, 250 and 500 Hz agree
-    to 0.1 %."""
+def test_truncation_correction_converges_the_cut_off(config, bases, wide_bases, identified_bases,
+                                                     which, model, truncation):  # fmt: skip
+    """A 150 Hz basis with the correction of the modes left out, static (residual flexibility)
+    or augmented (and pseudo-modes below ``modal.augmented_f_max`` with their own inertia), is
+    within 1 % of the 500 Hz basis with the static correction, on the 80 Hz peaks and on the
+    force metrics the force rows read (std, the 1.7 Hz and 55-75 Hz peak amplitudes); measured
+    with the augmentation on the identified model A: bridge +0.8 %, rail +0.3 %, force std
+    +0.05 %. The reference keeps the correction because a point load on the Timoshenko girder
+    (identified B) has a local shear deflection that moves with it, which modes to 500 Hz
+    alone miss: without the correction the 500 Hz run is 2.0 % lower there (0.0293 vs 0.0299
+    m/s^2), with it 150, 250 and 500 Hz agree to 0.1 %."""
     sections, case = identified_case(config, model) if which == "identified" else (
         run_sections(config), {"model": model, "speed_kmh": 100.0})  # fmt: skip
     low, high = (identified_bases[config["modal"]["f_max"]], identified_bases[REFERENCE_F_MAX]) \
         if which == "identified" else (bases, wide_bases)  # fmt: skip
     metrics_cfg = config["metrics"]
-    ours = cutoff_values(low[model], case, sections, "static", "150 Hz static", metrics_cfg)
+    ours = cutoff_values(low[model], case, sections, truncation, f"150 Hz {truncation}",
+                         metrics_cfg)  # fmt: skip
     ref = cutoff_values(high[model], case, sections, "static", "500 Hz static", metrics_cfg)
     for key, value in ref.items():
         assert ours[key] == pytest.approx(value, rel=0.01), key
@@ -306,8 +316,8 @@ def test_a_case_that_selects_its_modes_runs_without_the_correction(config, bases
     case = {"model": "A", "speed_kmh": 100.0, "local_wavelengths": [7.2]}
     short = with_simulation(sections, free_vibration=0.0, approach=0.5)
     _, meta = run_case(basis, case, short, "A_100_L7.2")
-    assert meta["truncation"] == "none" and meta["residual_shapes"] == 0
-    assert sections["modal"]["truncation"] == "static"
+    assert meta["truncation"] == "none" and meta["residual_shapes"] == meta["pseudo_modes"] == 0
+    assert sections["modal"]["truncation"] == config["modal"]["truncation"] != "none"
     kept, below = case_modes(basis, case), np.arange(len(basis["freq"]))
     assert len(kept) < len(below)
     args = (config["bridge"]["damping"], config["train"]["l_s"], 0.01, "spread")

@@ -39,7 +39,7 @@ def modal_response(basis, load, c, f_max=np.inf):
     """The same from modal superposition with the projected fastener dashpots."""
     modes = np.flatnonzero(basis["freq"] <= f_max)
     omega = 2 * np.pi * basis["freq"][modes]
-    C = fastener_damping_matrix(basis, modes, c)
+    C = fastener_damping_matrix(basis["spring_delta"][:, modes], c)
     scheme = Newmark(np.eye(len(modes)), C, np.diag(omega**2), DT)
     phi = basis["phi_rail_uz"][0][NODE, modes]
     z = np.zeros(len(modes))
@@ -86,7 +86,7 @@ def test_dashpots_damp_the_rail_mode_as_a_single_oscillator(damped_rail):
     k, m = 6.0e7, 270.0 * 1.2
     f_bed = np.sqrt(k / m) / (2 * np.pi)
     n = int(np.argmin(np.abs(basis["freq"] - f_bed)))
-    C = fastener_damping_matrix(basis, np.array([n]), C_PAD)
+    C = fastener_damping_matrix(basis["spring_delta"][:, [n]], C_PAD)
     zeta = C[0, 0] / (2 * 2 * np.pi * basis["freq"][n])
     assert zeta == pytest.approx(C_PAD / (2 * np.sqrt(k * m)), rel=0.5)
 

@@ -55,7 +55,16 @@ def base():
 BAD = {
     "unknown truncation": (
         "modal: {truncation: dynamic}",
-        "config key 'modal.truncation': 'dynamic' is not one of ['none', 'static']",
+        "config key 'modal.truncation': 'dynamic' is not one of ['none', 'static', 'augmented']",
+    ),
+    "pseudo-modes below the cut-off": (
+        "modal: {augmented_f_max: 150.0}",
+        "config key 'modal.augmented_f_max': 150 Hz is not above modal.f_max = 150 Hz: the "
+        "pseudo-modes stand for the modes above the cut-off (allowed range (150, 2000])",
+    ),
+    "pseudo-modes dt cannot resolve": (
+        "modal: {augmented_f_max: 1000.0}",
+        "config key 'simulation.dt': 0.000125 s is above",
     ),
     "surrogate order the runs cannot support": (
         "uq: {surrogate: {max_order: 3}}",
@@ -312,7 +321,8 @@ def test_history_size_is_the_runs_arrays(config, bases):
     case = cases["A_100"] | {"output_stride": 7}
     sections = case_sections(config, variants, case)
     run, meta = run_case(bases["A"], case, sections, "A_100")
-    size = guards.run_size(case, sections, len(meta["modes"]), meta["structure_length"])
+    n_modes = len(meta["modes"]) + meta["pseudo_modes"]  # each a modal co-ordinate
+    size = guards.run_size(case, sections, n_modes, meta["structure_length"])
     assert size.samples == len(run["t"]) == meta["n_steps"] // 7 + 1
     assert run["t"][-1] == pytest.approx(7 * (size.samples - 1) * sections["simulation"]["dt"])
     held = sum(a.size for a in run.arrays().values()) * 8
@@ -331,14 +341,15 @@ def test_decimated_histories_are_the_full_ones_subsampled(config, bases):
 
 
 def test_one_km_h_is_refused_with_the_size_it_needs(config, bases):
-    """Model A at 1 km/h: 2.1e6 steps; with the 66 modes its histories need 5.9 GB, above the
-    4 GB limit: refused before any step, with the size and the stride that would fit."""
+    """Model A at 1 km/h: 2.1e6 steps; with the 66 modes and 21 pseudo-modes its histories need
+    6.65 GB, above the 4 GB limit: refused before any step, with the size and the stride that
+    would fit."""
     from maglev_bridge.interaction.runner import run_case
 
     variants, _ = expand(config)
     case = {"model": "A", "speed_kmh": 1.0}
     sections = case_sections(config, variants, case)
-    with pytest.raises(timestep.TimeStepError, match=r"need 5\.\d\d GB (?s:.*)stride to 2 or"):
+    with pytest.raises(timestep.TimeStepError, match=r"need 6\.65 GB (?s:.*)stride to 2 or"):
         run_case(bases["A"], case, sections, "A_1")
 
 

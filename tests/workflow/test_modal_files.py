@@ -111,12 +111,15 @@ def test_a_uff_basis_in_millimetres_is_refused(tmp_path, bases):
         mf.read(path)
 
 
-def test_an_imported_basis_refuses_the_static_correction(tmp_path, bases, sections):
-    """It has no static flexibility (that needs the stiffness matrix): modal.truncation:
-    static is refused naming the key, not run without the correction."""
+@pytest.mark.parametrize("truncation", ["static", "augmented"])
+def test_an_imported_basis_refuses_the_static_correction(tmp_path, bases, sections, truncation):
+    """It has no static flexibility (that needs the stiffness and mass matrices):
+    modal.truncation static or augmented is refused naming the key, not run without the
+    correction."""
     mf.write_csv(tmp_path / "A", bases["A"])
-    with pytest.raises(ValueError, match="modal.truncation: static needs"):
-        run_case(mf.read(tmp_path / "A"), CASE, sections, "A_100_csv")
+    modal = {"truncation": truncation, "augmented_f_max": 400.0}
+    with pytest.raises(ValueError, match=f"modal.truncation: {truncation} needs"):
+        run_case(mf.read(tmp_path / "A"), CASE, sections | {"modal": modal}, "A_100_csv")
 
 
 def _imported_config(tmp_path, basis_path, truncation="none"):

@@ -82,7 +82,8 @@ track:                          # one merged F-rail line per track (seed: left a
 
 modal:
   f_max: 150.0                  # Hz; inferred: cut-off above the 55-75 Hz local band and the 80 Hz filter
-  truncation: static            # -; assumed: the modes above f_max enter quasi-statically (residual flexibility, mode-acceleration method; README "Modal truncation"); `none` drops them
+  truncation: augmented         # -; assumed: the modes above f_max enter as residual flexibility, the pseudo-modes below augmented_f_max with their own inertia (modal-truncation augmentation; README "Modal truncation"); `static` keeps them all quasi-static, `none` drops them
+  augmented_f_max: 400.0        # Hz; assumed: the F-rail modes to ~400 Hz that point loads drive (results/studies/convergence.csv); below the 441 Hz that dt resolves to the 1 % period error
   local_energy_share: 0.5       # -; assumed: a mode is "local" when more than half its kinetic energy is in the F-rail
   fig06_f_max: 100.0            # Hz; published: seed "modal distribution of model A within 100 Hz"
   fig13_wavelengths: [7.2, 6.0, 4.2]   # m; published: seed Fig. 13 / Table 2

@@ -168,10 +168,11 @@ properties:
   modal:
     type: object
     additionalProperties: false
-    required: [f_max, truncation, local_energy_share, fig06_f_max, fig13_wavelengths, table2_wavelengths]
+    required: [f_max, truncation, augmented_f_max, local_energy_share, fig06_f_max, fig13_wavelengths, table2_wavelengths]
     properties:
       f_max: {type: number, minimum: 10, maximum: 1000, description: "modal cut-off frequency [Hz]"}
-      truncation: {enum: [none, static], description: "static correction of the modes above f_max: none, or static (residual flexibility)"}
+      truncation: {enum: [none, static, augmented], description: "the modes above f_max: none (left out), static (residual flexibility) or augmented (residual flexibility, and pseudo-modes below augmented_f_max with their own inertia)"}
+      augmented_f_max: {type: number, minimum: 10, maximum: 2000, description: "with truncation augmented: pseudo-modes below it are modal co-ordinates, the rest quasi-static [Hz]; above f_max"}
       local_energy_share: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "F-rail kinetic-energy share above which a mode is local [-]"}
       fig06_f_max: {type: number, minimum: 10, maximum: 1000, description: "upper frequency of Fig. 6 [Hz]"}
       fig13_wavelengths: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "local-mode wavelengths drawn in Fig. 13 [m]"}

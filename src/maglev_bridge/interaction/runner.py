@@ -2,10 +2,9 @@
 assembled (the ``simulate`` stage, the sample batches of identification and UQ, the tests).
 
 ``sections`` holds ``bridge``, ``track``, ``train``, ``electromagnet``, ``controller``,
-``simulation``, ``modal`` (its ``truncation`` only) and, for a case with ``irregularity_seed``,
-``irregularity``. The run is refused
-(``SimulationError``) when the linearised coupled system with the train frozen on the
-structure's centre is unstable, before any step is taken.
+``simulation``, ``modal`` (``residual.run_modal``) and, for a case with ``irregularity_seed``,
+``irregularity``. The run is refused (``SimulationError``) when the linearised coupled system
+with the train frozen on the structure's centre is unstable, before any step is taken.
 """
 
 from __future__ import annotations
@@ -17,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from ..structure.classify import select_modes
+from ..structure.residual import run_modal
 from ..structure.shapes import loaded_line
 from ..structure.track import modal_track
 from ..vehicle.control import build_controller
@@ -37,8 +37,8 @@ def run_sections(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
 
 
 def modal_section(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
-    """``{"modal": {"truncation": ...}}``: what a coupled run reads of ``modal``."""
-    return {"modal": {"truncation": config["modal"]["truncation"]}}
+    """``{"modal": ...}``: what a coupled run reads of ``modal`` (``residual.run_modal``)."""
+    return {"modal": run_modal(config["modal"])}
 
 
 def case_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray:
@@ -136,6 +136,8 @@ def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -
         "load_model": em["load_model"],
         "truncation": case_truncation(case, sections),
         "residual_shapes": int(track.residual_table.shape[1]),
+        "pseudo_modes": track.n_pseudo,
+        "freq_pseudo_modes": track.omega[len(track.modes) :] / (2 * np.pi),
         "config": {
             "train": sections["train"],
             "electromagnet": em,
@@ -176,14 +178,16 @@ def run_case(
         basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"],
         load_model=em["load_model"], fastener_damping=fastener,
         truncation=case_truncation(case, sections),
+        augmented_f_max=sections["modal"].get("augmented_f_max", 0.0),
     )  # fmt: skip
-    size = _guard(name, case, sim, basis["freq"][modes], sections, train, track.length)
+    size = _guard(name, case, sim, track.omega / (2 * np.pi), sections, train, track.length)
     stability = _stability(train, ctrl, track)
     log.info(
-        "%s: model %s, %.1f km/h, %d modes (%d local), %s load; coupled system %s, "
+        "%s: model %s, %.1f km/h, %d modes (%d local) + %d pseudo-modes, %s load; coupled "
+        "system %s, "
         "least-damped mode %.2f Hz with damping ratio %.2f %%",
         name, case["model"], case["speed_kmh"], len(modes),
-        int(np.sum(basis["kind"][modes] == "local")), em["load_model"],
+        int(np.sum(basis["kind"][modes] == "local")), track.n_pseudo, em["load_model"],
         "stable" if stability["stable"] else "UNSTABLE",
         stability["least_damped_freq_hz"], 100 * stability["least_damped_zeta"],
     )  # fmt: skip

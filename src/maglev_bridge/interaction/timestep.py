@@ -80,12 +80,16 @@ def case_messages(
     config: dict[str, Any], cases: dict[str, dict], observers: dict[str, float] | None = None
 ) -> list[str]:
     """Config-time dt check of every case (before any job runs): the highest kept mode is
-    taken as the case's or the basis's cut-off frequency; ``observers`` maps a case to its
-    variant's observer bandwidth [rad/s] (default: the base config's)."""
-    sim, guard = config["simulation"], config["simulation"]["dt_guard"]
+    taken as the case's or the basis's cut-off frequency, or with ``modal.truncation:
+    augmented`` the pseudo-modes' (``modal.augmented_f_max``; not for a case that selects its
+    modes, which runs without the correction); ``observers`` maps a case to its variant's
+    observer bandwidth [rad/s] (default: the base config's)."""
+    sim, guard, modal = config["simulation"], config["simulation"]["dt_guard"], config["modal"]
     out: list[str] = []
     for name, case in cases.items():
-        f_top = min(config["modal"]["f_max"], case.get("f_max", math.inf))
+        f_top = min(modal["f_max"], case.get("f_max", math.inf))
+        if modal["truncation"] == "augmented" and not case.get("local_wavelengths"):
+            f_top = max(f_top, modal["augmented_f_max"])
         stride = case.get("output_stride", sim["output_stride"])
         omega = (observers or {}).get(name, config["controller"]["observer"]["omega"])
         bounds = [

@@ -222,12 +222,13 @@ def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict)
     """Every section a coupled run of ``case`` reads (``runner.run_case``): ``track`` only
     for a model with the F-rail, ``irregularity`` only for a case with ``irregularity_seed``."""
     from ..structure.bridge import with_track
+    from ..structure.residual import run_modal
 
     sections = variant_sections(config, variants, case["model"])
     if not with_track(config["models"][sections.pop("base")]):
         del sections["track"]  # a model without F-rail reads no track section
     sections["simulation"] = config["simulation"]
-    sections["modal"] = {"truncation": config["modal"]["truncation"]}
+    sections["modal"] = run_modal(config["modal"])
     if case.get("irregularity_seed") is not None:
         sections["irregularity"] = config["irregularity"]
     return sections

@@ -3,12 +3,12 @@
 For the default and the identified set and both models, the paper's case is run with the
 configured cut-off and truncation at dt, 2 dt, dt / 2 and at dt with the shape table's step
 ``simulation.shape_step`` halved; at dt with modes to ``f_max_check`` (500 Hz) with and without
-the static correction, and to the configured cut-off without it; and on an irregular guideway
-(seed ``GRID_SEED``) at the profile's table step ``irregularity.grid_step`` and half it. Each
-row has the 80 Hz low-passed mid-span peaks, the mid-span deflection and the force metrics the
-force rows read (``results/studies/convergence.csv``). The 500 Hz runs open the dt guard's
-period error to 5 %: their modes above ~300 Hz are not resolved by dt to 1 %, but follow the
-< 100 Hz forces quasi-statically. The stage refuses (``TimeStepError``, naming
+the static correction, and to the configured cut-off with each other truncation; and on an
+irregular guideway (seed ``GRID_SEED``) at the profile's table step ``irregularity.grid_step``
+and half it. Each row has the 80 Hz low-passed mid-span peaks, the mid-span deflection and the
+force metrics the force rows read (``results/studies/convergence.csv``). The 500 Hz runs open
+the dt guard's period error to 5 %: their modes above ~300 Hz are not resolved by dt to 1 %,
+but follow the < 100 Hz forces quasi-statically. The stage refuses (``TimeStepError``, naming
 ``simulation.dt``) when the Richardson estimate of the error at dt exceeds
 ``simulation.dt_guard.convergence_error`` (``timestep``); the table is written first, so the
 numbers behind the refusal can be read.
@@ -26,6 +26,7 @@ from ..analysis import metrics
 from ..interaction import timestep
 from ..interaction.runner import run_case, run_sections
 from ..structure.bridge import model_basis
+from ..structure.residual import TRUNCATIONS, run_modal
 from . import io
 
 COLUMNS = (
@@ -43,7 +44,6 @@ def trials(cfg: dict[str, Any], f_max_check: float) -> list[dict[str, Any]]:
     dt, step, f_max, truncation = sim["dt"], sim["shape_step"], modal["f_max"], modal["truncation"]
     base = {"dt": dt, "f_max": f_max, "truncation": truncation, "shape_step": step,
             "irregularity_seed": None, "grid_step": None}  # fmt: skip
-    other = "none" if truncation == "static" else "static"
     changes = [
         ("dt", {"dt": 2 * dt}),
         ("dt", {}),
@@ -51,8 +51,7 @@ def trials(cfg: dict[str, Any], f_max_check: float) -> list[dict[str, Any]]:
         ("shape_step", {"shape_step": step / 2}),
         ("cut-off", {"f_max": f_max_check, "truncation": "static"}),
         ("cut-off", {"f_max": f_max_check, "truncation": "none"}),
-        ("cut-off", {"truncation": other}),
-    ]
+    ] + [("cut-off", {"truncation": t}) for t in TRUNCATIONS if t != truncation]
     if "irregularity" in cfg:  # the profile's table step, on an irregular guideway
         grid = cfg["irregularity"]["grid_step"]
         changes += [
@@ -84,9 +83,8 @@ def convergence_stage(
                 if trial["f_max"] > cfg["modal"]["f_max"]:
                     guard = sim["dt_guard"] | {"period_error": WIDE_PERIOD_ERROR}
                     sim = sim | {"dt_guard": guard}
-                sections = run_sections(cfg) | {
-                    "simulation": sim, "modal": {"truncation": trial["truncation"]}
-                }  # fmt: skip
+                modal = run_modal(cfg["modal"] | {"truncation": trial["truncation"]})
+                sections = run_sections(cfg) | {"simulation": sim, "modal": modal}
                 case = {"model": model, "speed_kmh": config["identification"]["speed_kmh"]}
                 if trial["irregularity_seed"] is not None:
                     case["irregularity_seed"] = trial["irregularity_seed"]

@@ -47,8 +47,10 @@ def _imported_messages(
     config: dict[str, Any], variants: dict[str, dict], cases: dict[str, dict]
 ) -> list[str]:
     """A case on an imported basis cannot take the static correction (no static flexibility
-    in the file): ``modal.truncation: static`` is refused for it, naming the model."""
-    if config["modal"]["truncation"] != "static":
+    in the file): ``modal.truncation`` ``static`` or ``augmented`` is refused for it, naming
+    the model."""
+    truncation = config["modal"]["truncation"]
+    if truncation == "none":
         return []
     models = sorted({
         variants[c["model"]]["base"] for c in cases.values()
@@ -56,8 +58,8 @@ def _imported_messages(
         and not c.get("local_wavelengths")
     })  # fmt: skip
     return [
-        f"config key 'modal.truncation': static needs the static flexibility of the modes left "
-        f"out, which the imported basis of model {m} (models.{m}.basis) does not carry: set "
+        f"config key 'modal.truncation': {truncation} needs the static flexibility of the modes "
+        f"left out, which the imported basis of model {m} (models.{m}.basis) does not carry: set "
         "modal.truncation: none"
         for m in models
     ]
@@ -67,7 +69,8 @@ def _ordering_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
     """Cross-field rules the schema cannot state, each naming its key: every spectrum band
     and the gap limits ascending; the rated gap within the gap limits (for every variant's
     ``electromagnet.c0``); the modal cut-off at or above the higher low-pass cut-off (the
-    80 Hz rows need the modes below it); positions on a span (diaphragms, bearings) unique."""
+    80 Hz rows need the modes below it) and below the pseudo-modes'; positions on a span
+    (diaphragms, bearings) unique."""
     out = []
     high = config["metrics"]["lowpass"][1]  # the schema fixes both (the result keys' names)
     for group in ("acc_bands", "force_bands"):
@@ -103,6 +106,13 @@ def _ordering_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
             f"config key 'modal.f_max': {f_max:g} Hz is below the {high:g} Hz low-pass cut-off "
             f"(metrics.lowpass): the 80 Hz rows and Table 2's local modes need the modes up to "
             f"it (allowed range [{high:g}, 1000])"
+        )
+    aug = config["modal"]["augmented_f_max"]
+    if config["modal"]["truncation"] == "augmented" and not aug > f_max:
+        out.append(
+            f"config key 'modal.augmented_f_max': {aug:g} Hz is not above modal.f_max = "
+            f"{f_max:g} Hz: the pseudo-modes stand for the modes above the cut-off "
+            f"(allowed range ({f_max:g}, 2000])"
         )
     for name, st in config["structures"].items():
         for key in ("diaphragm_x", "bearings_x"):

@@ -157,7 +157,8 @@ def extract(
     ``flex_loaded``, ``flex_girder`` and (with a rail) ``flex_rail``: the static flexibility
     from the loaded line 0 (the rail, or the girder without one) to itself and to the output
     point's girder and rail lines (``residual.static_flexibility``), for the static correction
-    of a truncated basis.
+    of a truncated basis; ``flex2_loaded`` and ``flex_springs``, the loaded line's second
+    flexibility and the springs' stretch per unit load, for its augmentation (pseudo-modes).
     """
     freq, phi, M = canonical_modes(mesh, f_max)
     girders = mesh.lines("girder")

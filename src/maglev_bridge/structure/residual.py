@@ -19,6 +19,22 @@ phi phi^T / omega^2), so R_mag = B B^T with B = T R^(1/2) V_r, the eigenvectors 
 R^(1/2) T^T T R^(1/2) whose eigenvalues exceed ``RANK_TOLERANCE`` times the largest magnet
 flexibility: the columns of B are quasi-static "residual shapes", y = -B^T f their loads and
 B y the line displacement (``interaction.kernel``). The output points read the exact row of R.
+
+``augmented`` gives the residual shapes mass as well (modal-truncation augmentation, Dickens,
+Nakagawa & Wittbrodt 1997): the structure's field of residual shape j is U_j = G p_j,
+G = K^-1 - Phi_k Omega_k^-2 Phi_k^T, for the loads p = T^T B Lambda^-1 (Lambda = B^T B), so
+that its line values are the nodal shapes V and its stiffness U^T K U = P^T R P = I; its mass
+is U^T M U = P^T R2 P with the second residual flexibility
+
+    R2 = K^-1 M K^-1 - Phi_k Omega_k^-4 Phi_k^T    (restricted to the loaded line).
+
+The eigenpairs of that small mass matrix are the *pseudo-modes*: mass-normalised Ritz
+approximations of the left-out modes the magnets load, each an upper bound of a left-out
+frequency (Rayleigh-Ritz). Those below ``modal.augmented_f_max`` join the kept modes as modal
+co-ordinates with their own inertia and damping; the rest stay quasi-static. The split is
+exact in the static limit: the pseudo-modes' phi phi^T / omega^2 and the rest sum to B B^T.
+A point load on the F-rail drives its left-out modes between 150 and 400 Hz dynamically,
+which the static correction alone leaves out (README "Modal truncation").
 """
 
 from __future__ import annotations
@@ -31,10 +47,19 @@ import scipy.sparse.linalg as sla
 from .assembly import Mesh, assemble, free_dofs, reduce
 from .elements import RY, UZ
 
-TRUNCATIONS = ("none", "static")
+TRUNCATIONS = ("none", "static", "augmented")
 # residual shapes kept: the magnet flexibility to 3 % of its largest (spectral norm); measured on
 # the paper's runs, 1e-3 (twice the shapes) moves no 80 Hz or force row by more than 3e-5
 RANK_TOLERANCE = 3e-2
+
+
+def run_modal(modal: dict[str, Any]) -> dict[str, Any]:
+    """What a coupled run reads of the ``modal`` config section: ``truncation`` and, where it
+    is ``augmented``, ``augmented_f_max`` (the pseudo-modes' cut-off)."""
+    keys = (
+        ("truncation", "augmented_f_max") if modal["truncation"] == "augmented" else ("truncation",)
+    )
+    return {k: modal[k] for k in keys}
 
 
 def line_dofs(nodes: np.ndarray) -> np.ndarray:
@@ -48,8 +73,11 @@ def static_flexibility(
 ) -> dict[str, np.ndarray]:
     """K^-1 between the uz / ry DOFs of ``load_nodes`` (columns) and those of each node set of
     ``rows`` (rows), by one sparse LU of the restrained stiffness [m/N, rad/N, m/(N m), ...]:
-    ``flex_{name}`` (2 len(rows[name]), 2 len(load_nodes)); restrained DOFs have none (0)."""
-    K, _ = assemble(mesh)
+    ``flex_{name}`` (2 len(rows[name]), 2 len(load_nodes)); restrained DOFs have none (0).
+    For the augmentation: ``flex_springs`` (n_springs, 2 len(load_nodes)), the stretch of every
+    spring (upper minus lower node uz) under the same unit loads, and ``flex2_loaded``, the
+    mass-weighted square X^T M X of the solutions X = K^-1 L [m^2 kg / N^2 = s^2 m/N]."""
+    K, M = assemble(mesh)
     free = free_dofs(mesh)
     where = np.full(mesh.n_dof, -1)
     where[free] = np.arange(len(free))
@@ -57,10 +85,15 @@ def static_flexibility(
     unit = np.zeros((len(free), len(loads)))
     unit[loads[loads >= 0], np.flatnonzero(loads >= 0)] = 1.0  # a restrained DOF: no flexibility
     solved = sla.splu(reduce(K, free).tocsc()).solve(unit)
-    out = {}
-    for name, nodes in rows.items():
-        at = where[line_dofs(nodes)]
-        out[f"flex_{name}"] = np.where(at[:, None] >= 0, solved[np.maximum(at, 0)], 0.0)
+
+    def at_dofs(dofs: np.ndarray) -> np.ndarray:
+        at = where[dofs]
+        return np.where(at[:, None] >= 0, solved[np.maximum(at, 0)], 0.0)
+
+    out = {f"flex_{name}": at_dofs(line_dofs(nodes)) for name, nodes in rows.items()}
+    springs = mesh.springs.reshape(-1, 2)
+    out["flex_springs"] = at_dofs(6 * springs[:, 0] + UZ) - at_dofs(6 * springs[:, 1] + UZ)
+    out["flex2_loaded"] = solved.T @ (reduce(M, free) @ solved)
     return out
 
 
@@ -99,3 +132,37 @@ def residual_shapes(
     r = int(np.sum(lam > tolerance * largest))
     V = root @ W[:, :r]
     return T_root @ W[:, :r], V
+
+
+def residual_inertia(basis: dict[str, Any], line: str, modes: np.ndarray) -> np.ndarray:
+    """R2 = K^-1 M K^-1 - Phi_k Omega_k^-4 Phi_k^T on the loaded line (module docstring)."""
+    omega4 = (2 * np.pi * basis["freq"][modes]) ** 4
+    Phi = line_modes(basis, line, 0, modes)
+    return basis["flex2_loaded"] - (Phi / omega4) @ Phi.T
+
+
+def residual_springs(basis: dict[str, Any], line: str, modes: np.ndarray) -> np.ndarray:
+    """The springs' stretch per unit load on the loaded line that the kept modes leave out
+    (n_springs, 2 n): ``flex_springs`` less Delta_k Omega_k^-2 Phi_k^T."""
+    omega2 = (2 * np.pi * basis["freq"][modes]) ** 2
+    delta = basis["spring_delta"][:, modes]
+    return basis["flex_springs"] - (delta / omega2) @ line_modes(basis, line, 0, modes).T
+
+
+def pseudo_modes(
+    R2: np.ndarray, B: np.ndarray, T: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(omega, E, P) of the residual shapes B (n_rows, r) the magnet table T (n_rows, 2 n) reads
+    (module docstring): P = T^T B Lambda^-1 the loads whose residual fields the magnets see as
+    B (stiffness P^T R P = I), E the orthonormal eigenvectors of their mass P^T R2 P with
+    eigenvalues 1 / omega^2, ascending omega [rad/s] (inf for a massless combination). The
+    pseudo-mode j has the table column B E_j omega_j (mass-normalised) and the loads P E_j
+    omega_j; its static share B E_j (B E_j)^T is the same for any omega_j."""
+    lam = np.einsum("ij,ij->j", B, B)
+    P = T.T @ B / lam
+    mass = P.T @ R2 @ P
+    mu, E = np.linalg.eigh(0.5 * (mass + mass.T))
+    mu, E = mu[::-1], E[:, ::-1]
+    with np.errstate(divide="ignore"):
+        omega = np.where(mu > 0, 1 / np.sqrt(np.clip(mu, 1e-300, None)), np.inf)
+    return omega, E, P

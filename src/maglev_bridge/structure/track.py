@@ -30,14 +30,14 @@ def rayleigh_damping(omega: np.ndarray, zeta: float, f_pair: tuple[float, float]
 class ModalTrack:
     """The modal track-bridge as the train sees it (SI)."""
 
-    omega: np.ndarray  # (n_modes,) [rad/s]
+    omega: np.ndarray  # (n_modes + n_pseudo,) [rad/s]: kept modes, then the pseudo-modes
     zeta: np.ndarray  # (n_modes,) Rayleigh damping ratios
     damping: np.ndarray  # (n_modes, n_modes) modal damping matrix [1/s], Rayleigh + fasteners
     table: np.ndarray  # (n_rows, n_modes) shapes the magnets see (``shapes.shape_table``)
     x_first: float  # x of table row 0 [m]
     step: float  # table step [m]
     outputs: dict[str, np.ndarray]  # name -> (n_modes,) shape at an output point
-    modes: np.ndarray  # indices into the modal basis
+    modes: np.ndarray  # indices into the modal basis of the kept modes (not the pseudo-modes)
     length: float  # of the structure the train crosses, from x = 0 [m]
     residual_table: np.ndarray | None = None  # (n_rows, r) residual shapes (``residual``)
     residual_outputs: dict[str, dict[str, np.ndarray]] | None = None  # name -> output row of R
@@ -61,6 +61,11 @@ class ModalTrack:
         out = np.zeros(x.shape)
         out[on] = magnet_shape(row, line, 0, x[on], np.array([0]), length, load_model)[:, 0]
         return out
+
+    @property
+    def n_pseudo(self) -> int:
+        """Pseudo-modes (``residual``, ``augmented``) after the kept modes."""
+        return len(self.omega) - len(self.modes)
 
     @property
     def proportional(self) -> bool:
@@ -99,13 +104,24 @@ def table_lookup(x: np.ndarray, x_first: float, step: float, n_rows: int):
     return k, w
 
 
-def fastener_damping_matrix(
-    basis: dict[str, np.ndarray], modes: np.ndarray, c: float
-) -> np.ndarray:
-    """Phi_f^T C_f Phi_f [1/s]: a dashpot c [N s/m] across every fastener (rail pad) projected
-    into the kept mass-normalised modes with the fasteners' stretch shapes ``spring_delta``."""
-    delta = basis["spring_delta"][:, modes]
+def fastener_damping_matrix(delta: np.ndarray, c: float) -> np.ndarray:
+    """Delta^T C_f Delta [1/s]: a dashpot c [N s/m] across every fastener (rail pad) projected
+    into mass-normalised modes with the fasteners' stretch shapes ``delta`` (n_springs, n)."""
     return c * delta.T @ delta
+
+
+@dataclass(frozen=True)
+class Residual:
+    """What the modes left out add (``residual``): the quasi-static residual shapes on the
+    table's rows and the output rows of R; with ``augmented``, the pseudo-modes that join the
+    kept modes (their omega [rad/s], table columns, output values and fastener stretches)."""
+
+    table: np.ndarray  # (n_rows, r_static) quasi-static residual shapes
+    outputs: dict[str, dict[str, np.ndarray]]  # name -> output row of R, less the pseudo-modes'
+    omega: np.ndarray  # (r_dyn,) pseudo-mode frequencies [rad/s]
+    shapes: np.ndarray  # (n_rows, r_dyn) pseudo-mode table columns
+    mode_outputs: dict[str, np.ndarray]  # name -> (r_dyn,) pseudo-mode values at the output
+    spring_delta: np.ndarray  # (n_springs, r_dyn) pseudo-mode fastener stretches
 
 
 def residual_part(
@@ -114,10 +130,13 @@ def residual_part(
     magnet_length: float,
     step: float,
     load_model: str,
-) -> tuple[np.ndarray, dict[str, dict[str, np.ndarray]]]:
-    """The static correction of the modes left out (``residual``): the residual shapes the
-    magnets see, on the rows of ``shape_table``, and per output point the row of R to the
-    loaded line as a one-column nodal line (``ModalTrack.residual_output``)."""
+    augmented_f_max: float = 0.0,
+) -> Residual:
+    """The correction of the modes left out (``residual``): the residual shapes the magnets
+    see, on the rows of ``shape_table``, and per output point the row of R to the loaded line
+    as a one-column nodal line (``ModalTrack.residual_output``); the pseudo-modes below
+    ``augmented_f_max`` [Hz] (0: none, the static correction) move into modal co-ordinates,
+    and their static share leaves the quasi-static shapes and output rows."""
     line = loaded_line(basis)
     xn = basis[f"x_{line}"]
 
@@ -125,15 +144,36 @@ def residual_part(
         nodal, cols = nodal_line(line, xn, V), np.arange(V.shape[1])
         return shape_table(nodal, line, 0, cols, magnet_length, step, load_model)[2]
 
-    B, _ = res.residual_shapes(res.residual(basis, "loaded", line, modes), table_of)
+    B, V = res.residual_shapes(res.residual(basis, "loaded", line, modes), table_of)
     at = np.array([float(basis["output_x"])])
-    outputs = {}
+    rows = {}
     for name in ("girder", "rail") if line == "rail" else ("girder",):
         R_rows = res.residual(basis, name, line, modes)  # (2 n_out_line, 2 n_load)
         all_dofs = np.arange(R_rows.shape[1])
         row = line_shape(nodal_line(name, basis[f"x_{name}"], R_rows), name, 0, at, all_dofs)[0]
-        outputs["bridge" if name == "girder" else "rail"] = nodal_line(line, xn, row[:, None])
-    return np.ascontiguousarray(B), outputs
+        rows["bridge" if name == "girder" else "rail"] = row
+    r = B.shape[1]  # without pseudo-modes every residual shape stays quasi-static
+    omega, E, P = np.full(r, np.inf), np.eye(r), np.zeros((len(V), r))
+    if augmented_f_max > 0 and r:
+        T = table_of(np.eye(len(V)))
+        omega, E, P = res.pseudo_modes(res.residual_inertia(basis, line, modes), B, T)
+    dyn = omega < 2 * np.pi * augmented_f_max
+    Ed = E[:, dyn]
+    loads = P @ (Ed * omega[dyn])  # (2 n, r_dyn): loads of the mass-normalised pseudo-modes
+    outputs = {  # the exact row of R less the pseudo-modes' static share, row P E_d E_d^T V^T
+        k: nodal_line(line, xn, (row - (row @ P @ Ed) @ (V @ Ed).T)[:, None])
+        for k, row in rows.items()
+    }
+    return Residual(
+        table=np.ascontiguousarray(B @ E[:, ~dyn]),
+        outputs=outputs,
+        omega=omega[dyn],
+        shapes=np.ascontiguousarray(B @ Ed * omega[dyn]),
+        mode_outputs={k: row @ loads for k, row in rows.items()},
+        spring_delta=res.residual_springs(basis, line, modes) @ loads
+        if dyn.any()
+        else np.zeros((len(basis.get("spring_delta", ())), 0)),
+    )
 
 
 def modal_track(
@@ -145,47 +185,55 @@ def modal_track(
     load_model: str = "spread",
     fastener_damping: float = 0.0,
     truncation: str = "none",
+    augmented_f_max: float = 0.0,
 ) -> ModalTrack:
     """Assemble the modal track-bridge for the coupling from a modal basis (track 0 loaded),
     its outputs at the basis' output point (``output_line``, ``output_x``; the F-rail above
     it when there is one); ``fastener_damping`` [N s/m per fastener] adds rail-pad dashpots;
     ``truncation`` ``static`` adds the residual flexibility of the basis modes not in
-    ``modes`` (``residual``), ``none`` does not."""
+    ``modes`` (``residual``), ``augmented`` moreover the pseudo-modes below
+    ``augmented_f_max`` [Hz] as modal co-ordinates after the kept modes, ``none`` neither."""
     if truncation not in res.TRUNCATIONS:
         raise ValueError(f"modal.truncation must be one of {res.TRUNCATIONS}, got {truncation!r}")
-    if truncation == "static" and "flex_loaded" not in basis:
+    needs = {"static": "flex_loaded", "augmented": "flex2_loaded"}.get(truncation)
+    if needs and needs not in basis:
         raise ValueError(
-            "modal.truncation: static needs the basis' static flexibility (flex_loaded), which "
-            "an imported basis does not carry (it needs the stiffness matrix): set "
-            "modal.truncation: none"
+            f"modal.truncation: {truncation} needs the basis' static flexibility ({needs}), "
+            "which an imported basis does not carry (it needs the stiffness and mass "
+            "matrices): set modal.truncation: none"
         )
     line = loaded_line(basis)
-    omega = 2 * np.pi * basis["freq"][modes]
     x_first, step, table = shape_table(basis, line, 0, modes, magnet_length, step, load_model)
     k, at = int(basis["output_line"]), np.array([float(basis["output_x"])])
     outputs = {"bridge": line_shape(basis, "girder", k, at, modes)[0]}
     if line == "rail":
         outputs["rail"] = line_shape(basis, "rail", k, at, modes)[0]
+    omega = 2 * np.pi * basis["freq"][modes]
+    delta = basis.get("spring_delta", np.zeros((0, len(basis["freq"]))))[:, modes]  # no springs
+    extra = None
+    if truncation != "none":
+        extra = residual_part(
+            basis, modes, magnet_length, step, load_model,
+            augmented_f_max if truncation == "augmented" else 0.0,
+        )  # fmt: skip
+        omega, delta = np.r_[omega, extra.omega], np.hstack([delta, extra.spring_delta])
+        table = np.hstack([table, extra.shapes])
+        outputs = {name: np.r_[v, extra.mode_outputs[name]] for name, v in outputs.items()}
     zeta = rayleigh_damping(omega, damping["zeta"], tuple(damping["f_pair"]))
     C = np.diag(2 * zeta * omega)
     if fastener_damping:
-        C = C + fastener_damping_matrix(basis, modes, fastener_damping)
-    residual_table, residual_outputs = None, None
-    if truncation == "static":
-        residual_table, residual_outputs = residual_part(
-            basis, modes, magnet_length, step, load_model
-        )
+        C = C + fastener_damping_matrix(delta, fastener_damping)
     return ModalTrack(
         omega=omega,
         zeta=zeta,
         damping=C,
-        table=table,
+        table=np.ascontiguousarray(table),
         x_first=x_first,
         step=step,
         outputs=outputs,
         modes=modes,
         length=float(basis["length"]),
-        residual_table=residual_table,
-        residual_outputs=residual_outputs,
+        residual_table=extra.table if extra else None,
+        residual_outputs=extra.outputs if extra else None,
         magnet=(line, magnet_length, load_model),
     )
