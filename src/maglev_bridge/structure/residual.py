@@ -7,11 +7,9 @@ for Phi Omega^-2 Phi^T p of it. The rest,
     u_res = R p,    R = K^-1 - Phi_k Omega_k^-2 Phi_k^T    (restricted to the loaded line),
 
 is the quasi-static response of every mode above the cut-off: the residual flexibility of the
-mode-acceleration method (Cornwell, Craig & Johnston 1983). It is added to the displacement
-the magnets see (the gap) and to the output points, not given mass or a frequency of its own
-(as modal-truncation-augmentation vectors would, Dickens, Nakagawa & Wittbrodt 1997): the
-left-out modes lie above 150 Hz and the forces below 100 Hz, so they respond quasi-statically,
-and a Ritz vector with its own frequency above the cut-off would need a smaller dt.
+mode-acceleration method (Cornwell, Craig & Johnston 1983), ``static``. It is added to the
+displacement the magnets see (the gap) and to the output points. Exact for modes far above
+the forces' frequencies; the F-rail's modes just above the cut-off are not (below).
 
 The magnets see R through the same shape functional as the modes (``shapes.shape_table``):
 R_mag(x, x') = T(x) R T(x')^T. R is positive semi-definite (a sum over the left-out modes of
