@@ -23,6 +23,7 @@ from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_para
 from maglev_bridge.pipeline.cases import composite_rows
 from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.guards import run_size
+from maglev_bridge.structure.residual import run_modal
 from maglev_bridge.catalogue import PAPER, STUDIES
 from maglev_bridge.pipeline import provenance as prov
 from snakemake.iocontainers import Wildcards

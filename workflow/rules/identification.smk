@@ -11,8 +11,8 @@ IDENT_CONFIG = {k: v for k, v in config.items()
                 if k in ("structures", "models", "bridge", "track", "train", "electromagnet",
                          "controller", "simulation", "metrics")}
 # a run's modal key, and what a sample that shapes the modes (a section property) extracts with
-IDENT_CONFIG["modal"] = {k: config["modal"][k] for k in ("truncation", "f_max",
-                                                         "local_energy_share")}
+IDENT_CONFIG["modal"] = {k: config["modal"][k] for k in ("f_max", "local_energy_share")} | run_modal(
+    config["modal"])
 IDENT_CONFIG["identification"] = {k: v for k, v in IDENT.items() if k != "identified"}
 # the unknowns' order is the design's (and the UQ's) dimension order: a fingerprint ignores key
 # order, so the order is a param of its own
