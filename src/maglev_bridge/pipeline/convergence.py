@@ -6,12 +6,13 @@ configured cut-off and truncation at dt, 2 dt, dt / 2 and at dt with the shape t
 the static correction, and to the configured cut-off with each other truncation; and on an
 irregular guideway (seed ``GRID_SEED``) at the profile's table step ``irregularity.grid_step``
 and half it. Each row has the 80 Hz low-passed mid-span peaks, the mid-span deflection and the
-force metrics the force rows read (``results/studies/convergence.csv``). The 500 Hz runs open
-the dt guard's period error to 5 %: their modes above ~300 Hz are not resolved by dt to 1 %,
-but follow the < 100 Hz forces quasi-statically. The stage refuses (``TimeStepError``, naming
-``simulation.dt``) when the Richardson estimate of the error at dt exceeds
-``simulation.dt_guard.convergence_error`` (``timestep``); the table is written first, so the
-numbers behind the refusal can be read.
+force metrics the force rows read (``results/studies/convergence.csv``). The 500 Hz runs and
+the 2 dt runs open the dt guard's period error to 5 %: modes above ~300 Hz (the 500 Hz basis'
+and, at 2 dt, the pseudo-modes to 400 Hz) are not resolved to 1 %, but follow the < 100 Hz
+forces quasi-statically; the study measures what the guard estimates. The stage refuses
+(``TimeStepError``, naming ``simulation.dt``) when the Richardson estimate of the error at dt
+exceeds ``simulation.dt_guard.convergence_error`` (``timestep``); the table is written first,
+so the numbers behind the refusal can be read.
 """
 
 from __future__ import annotations
@@ -33,7 +34,7 @@ COLUMNS = (
     "bridge_acc80_max", "rail_acc80_max", "bridge_defl_max", "force_std", "force_low_amp",
     "force_local_amp",
 )  # fmt: skip
-WIDE_PERIOD_ERROR = 0.05  # the dt guard's period error for the f_max_check basis (docstring)
+WIDE_PERIOD_ERROR = 0.05  # the dt guard's period error for the f_max_check basis and 2 dt
 GRID_SEED = 1  # the random profile of the grid-step trials (any seed: the step, not the profile)
 
 
@@ -80,7 +81,7 @@ def convergence_stage(
             for trial in trials(cfg, f_max_check):
                 b = bases[trial["f_max"]]
                 sim = cfg["simulation"] | {"dt": trial["dt"], "shape_step": trial["shape_step"]}
-                if trial["f_max"] > cfg["modal"]["f_max"]:
+                if trial["f_max"] > cfg["modal"]["f_max"] or trial["dt"] > cfg["simulation"]["dt"]:
                     guard = sim["dt_guard"] | {"period_error": WIDE_PERIOD_ERROR}
                     sim = sim | {"dt_guard": guard}
                 modal = run_modal(cfg["modal"] | {"truncation": trial["truncation"]})
