@@ -226,13 +226,13 @@ identification:                 # the paper's unknowns, fitted to named reported
   seed: 2019                    # -; assumed: seed of the design
   identified:                   # the DAG runs these as variants A_id / B_id; tests check they equal results/identification/identified.yaml
     load_model: point           # -; identified: rule identify (spread reaches at most 0.037 / 0.42 m/s^2 in the design, results/identification/design.csv)
-    fastener_damping: 13310.0   # N s/m; identified: rule identify, Nelder-Mead from the best of 64 design points
-    zeta: 0.01653               # -; identified: rule identify
-    f_anchor: 97.23             # Hz; identified: rule identify
-    magnet_length: 0.7458       # m; identified: rule identify
-    observer_omega: 632.5       # rad/s; identified: rule identify (101 Hz)
+    fastener_damping: 13210.0   # N s/m; identified: rule identify, Nelder-Mead from the best of 64 design points
+    zeta: 0.01647               # -; identified: rule identify
+    f_anchor: 96.91             # Hz; identified: rule identify
+    magnet_length: 0.7457       # m; identified: rule identify
+    observer_omega: 633.7       # rad/s; identified: rule identify (101 Hz)
     girder_timoshenko: 1.0      # -; identified: rule identify (the inferred Timoshenko girders)
-    rail_timoshenko: 0.008018   # -; identified: rule identify (a nearly Euler-Bernoulli F-rail)
+    rail_timoshenko: 0.008302   # -; identified: rule identify (a nearly Euler-Bernoulli F-rail)
 
 uq:                             # bands and Sobol' indices per scenario (load model) over the identification's unknowns (maglev_bridge.analysis.uq)
   runs_per_scenario: 64         # -; assumed: scrambled Sobol' points per load model (a power of two); with the identification's 32 per load model, 96 runs per scenario (128 measured: no narrower intervals, README)
