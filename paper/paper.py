@@ -126,7 +126,8 @@ display(Markdown(
 #
 # **Track-bridge** (eqs. 7-8a). Finite elements (our own 3-D Timoshenko beam and a uz spring, in
 # place of ANSYS BEAM188 and COMBIN14), modes to 150 Hz in modal co-ordinates with Rayleigh
-# damping. Model A: twin box girders, six diaphragms and one merged F-rail line per track on 21
+# damping; the modes above enter as residual flexibility, and its pseudo-modes to 400 Hz with
+# their own inertia (modal-truncation augmentation, Dickens, Nakagawa & Wittbrodt 1997). Model A: twin box girders, six diaphragms and one merged F-rail line per track on 21
 # fasteners; the magnets act on the F-rail. Model B: the bridge alone; the magnets act on the
 # girder. How each magnet force is applied is a configuration choice (`electromagnet.load_model`):
 # spread uniformly over the magnet (the seed's *uniform load model*, the default) or as a point
@@ -163,6 +164,7 @@ if have("studies/convergence.csv"):
     ref_row = (conv["study"] == "dt") & (conv["dt"] == cfg["simulation"]["dt"])
     wide = (conv["study"] == "cut-off") & (conv["f_max"] > cfg["modal"]["f_max"])
     moves = []  # the largest relative move of the 80 Hz and force rows per study, each set
+    cut_off_worst = {}  # truncation -> (largest move at the cut-off against 500 Hz, where)
     cols = ["bridge_acc80_max", "rail_acc80_max", "force_std", "force_local_amp"]
     for (which, model), g in conv.groupby(["set", "model"]):
         ref = g[ref_row.loc[g.index]].iloc[0]
@@ -176,6 +178,14 @@ if have("studies/convergence.csv"):
             other = sel.iloc[0]
             worst = max(abs(other[c] / base[c] - 1) for c in cols if pd.notna(base[c]))
             moves.append(f"{which} {model}, {label}: {100 * worst:.1f} %")
+        reference = g[wide.loc[g.index] & (g["truncation"] == "static")].iloc[0]
+        at_cut = g[(g["f_max"] == cfg["modal"]["f_max"]) & g["irregularity_seed"].isna()
+                   & (g["dt"] == ref["dt"]) & (g["shape_step"] == ref["shape_step"])]
+        for t, r in at_cut.groupby("truncation"):  # each truncation at the cut-off vs 500 Hz
+            worst = max(abs(r.iloc[0][c] / reference[c] - 1)
+                        for c in cols if pd.notna(reference[c]))
+            if worst > cut_off_worst.get(t, (0.0, ""))[0]:
+                cut_off_worst[t] = (worst, f"{which} {model}")
     conv["dt"] = conv["dt"].map(lambda x: f"{x:.3g} s")
     conv["bridge_defl_max"] = conv["bridge_defl_max"] * mm
     conv = conv.rename(columns={"bridge_acc80_max": "bridge acc. 80 Hz [m/s²]",
@@ -188,11 +198,16 @@ if have("studies/convergence.csv"):
         "(`results/studies/convergence.csv`): each set and model at 2 dt, dt and dt / 2, with the "
         "shape table's step halved, and against a 500 Hz basis with and without the static "
         "correction of the modes above the cut-off (`modal.truncation`, README \"Modal "
-        "truncation\"), and at 150 Hz without it; on an irregular guideway, at the profile's "
-        "table step and half it. Largest move of the 80 Hz peaks and force "
-        "metrics against the configured run: " + "; ".join(moves) + ". The identified set's "
-        "point loads are the one case a 150 Hz basis does not hold to 1 % even with the "
-        "correction: they excite the F-rail's modes between 150 and 250 Hz dynamically."))
+        "truncation\"), and at the cut-off with each other truncation; on an irregular guideway, "
+        "at the profile's table step and half it. Largest move of the 80 Hz peaks and force "
+        "metrics against the configured run: " + "; ".join(moves) + ". At the "
+        f"{cfg['modal']['f_max']:g} Hz cut-off against the 500 Hz basis with the static "
+        "correction, the largest move over both sets and models is "
+        + ", ".join(f"{100 * w:.1f} % with `{t}` ({where})"
+                    for t, (w, where) in sorted(cut_off_worst.items(), key=lambda kv: kv[1][0]))
+        + f" (configured: `{cfg['modal']['truncation']}`; the pseudo-modes below "
+        f"{cfg['modal']['augmented_f_max']:g} Hz carry the F-rail modes that point loads drive "
+        "dynamically above the cut-off)."))
     table(conv, "Convergence study: every numerical parameter halved or doubled, and the modal cut-off against a 500 Hz basis (`results/studies/convergence.csv`).")
 
 # %% [markdown]

@@ -225,7 +225,7 @@ identification:                 # the paper's unknowns, fitted to named reported
   refine_evaluations: 40        # -; assumed: Nelder-Mead evaluations from the best design point
   seed: 2019                    # -; assumed: seed of the design
   identified:                   # the DAG runs these as variants A_id / B_id; tests check they equal results/identification/identified.yaml
-    load_model: point           # -; identified: rule identify (spread reaches at most 0.037 / 0.42 m/s^2 in the design, results/identification/design.csv)
+    load_model: point           # -; identified: rule identify (spread reaches at most 0.037 / 0.41 m/s^2 in the design, results/identification/design.csv)
     fastener_damping: 13210.0   # N s/m; identified: rule identify, Nelder-Mead from the best of 64 design points
     zeta: 0.01647               # -; identified: rule identify
     f_anchor: 96.91             # Hz; identified: rule identify

@@ -117,8 +117,9 @@ quantities:
   set: [-, "parameter set (default or identified)"]
   f_max: [Hz, "modal cut-off"]
   n_modes: [-, "modes kept"]
+  pseudo_modes: [-, "pseudo-modes kept as modal co-ordinates after the modes (modal.truncation: augmented)"]
   study: [-, "what the convergence row varies: dt, shape_step or cut-off"]
-  truncation: [-, "modes above the cut-off: none, or static (residual flexibility, config modal.truncation)"]
+  truncation: [-, "modes above the cut-off: none, static (residual flexibility) or augmented (and pseudo-modes; config modal.truncation)"]
   shape_step: [m, "tabulation step of the magnet-seen shapes (config simulation.shape_step)"]
   # comparison with the paper (results/paper/comparison.csv, results/identification/fit.csv)
   id: [-, "row id of paper/reported.yaml"]
@@ -229,7 +230,7 @@ files:
     static_defl, daf, bridge_acc20_max, bridge_acc80_max, rail_acc20_max, rail_acc80_max,
     rail_local_defl_max, force_std, gap_std, force_local_amp, bridge_acc_local_amp]
   results/studies/convergence.csv: [set, model, study, dt, f_max, truncation, shape_step,
-    irregularity_seed, grid_step, n_modes, bridge_acc80_max, rail_acc80_max, bridge_defl_max,
+    irregularity_seed, grid_step, n_modes, pseudo_modes, bridge_acc80_max, rail_acc80_max, bridge_defl_max,
     force_std, force_low_amp, force_local_amp]
   results/paper/comparison.csv: [id, quantity, where, unit, paper, reproduced, rel_error, tolerance,
     status, identified, rel_error_identified, status_identified]

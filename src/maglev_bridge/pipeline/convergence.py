@@ -97,6 +97,7 @@ def convergence_stage(
                 m = metrics.run_metrics(run, meta, cfg["metrics"])
                 rows.append(
                     {"set": name, "model": model} | trial | {"n_modes": len(b["freq"])}
+                    | {"pseudo_modes": meta["pseudo_modes"]}
                     | {c: m.get(c, float("nan")) for c in COLUMNS}
                 )  # fmt: skip
     problems = timestep.convergence_messages(
