@@ -291,10 +291,11 @@ def test_continuous_rail_run_starts_at_rest_before_the_rail(config, vehicle):
     track = config["track"] | {"rail_ends": "continuous"}
     basis = model_basis(config | {"track": track}, "A", 110.0, 0.5)
     x0 = basis["x_rail"][0]
-    sections = {k: config[k] for k in ("bridge", "train", "electromagnet", "controller", "modal")}
+    sections = {k: config[k] for k in ("bridge", "train", "electromagnet", "controller")}
     sections |= {
         "track": track,
         "simulation": config["simulation"] | {"dt": 5e-4, "free_vibration": 0.1},
+        "modal": {"truncation": "static"},  # dt = 5e-4 s resolves no pseudo-mode to 400 Hz
     }
     run, meta = run_case(basis, {"model": "A", "speed_kmh": 100.0}, sections, "A_cont")
     train = vehicle[0]

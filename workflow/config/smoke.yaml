@@ -5,6 +5,7 @@
 # and the identification's observer range up to 1256.6 rad/s (limit 0.346 / omega).
 modal:
   f_max: 110.0                  # Hz; smoke only
+  augmented_f_max: 200.0        # Hz; smoke only: below the 220 Hz that dt = 2.5e-4 s resolves to 1 %
 simulation:
   dt: 2.5e-4                    # s; smoke only
 cases:
