@@ -84,7 +84,7 @@ BAD_RUNS = {
     "histories above the memory limit": (
         "simulation: {memory_limit: 2.2e+9}\ncases: {A_1: {model: A, speed_kmh: 1.0}}\n",
         "results/sim/A_1.npz",
-        "case A_1: its histories need 2.",
+        "case A_1: its histories need 3.00 GB",  # 58 modes and 10 pseudo-modes
     ),
 }
 

@@ -69,7 +69,7 @@ def test_smoke_run_of_simulate(smoke_run):
         ("current", 60),
         ("body_acc", 15),
         ("frame_acc", 15),
-        ("q", meta["n_modes"]),
+        ("q", meta["n_modes"] + meta["pseudo_modes"]),  # the pseudo-modes after the modes
     ):
         assert r[key].shape == (rows, n_t), key
     assert meta["case"] == "A_100" and meta["model"] == "A" and meta["speed_kmh"] == 100.0
