@@ -341,3 +341,33 @@ def test_a_run_logs_its_progress_every_10_percent_with_rate_and_eta(caplog, base
     shares = [int(re.search(r": (\d+) % ", line).group(1)) for line in lines]
     assert shares == list(range(10, 101, 10))
     assert lines[-1].endswith("ETA 0.0 s") and lines[0].startswith("B_progress: 10 % (t = ")
+
+
+@pytest.mark.parametrize(
+    "extra, says",
+    [
+        ([2e-14], "marginally stable: a pole at +2.0e-14 1/s, zero to round-off"),
+        ([-3e-13], "marginally stable: a pole at -3.0e-13 1/s"),
+        ([-1e-6], None),
+        ([7.1 + 2j * np.pi * 76.9, 7.1 - 2j * np.pi * 76.9],
+         "unstable: a pole at 76.91 Hz grows at +7.1 1/s (least-damped oscillatory pole 76.91 Hz"),
+        ([1e-3], "unstable: a real pole grows at +0.001 1/s"),
+    ],
+)  # fmt: skip
+def test_a_refused_system_says_which_pole_and_whether_it_grows(extra, says):
+    """A damped spectrum (two pairs, up to |lambda| = 630 1/s) plus one more pole: a real part
+    within 1e-12 of the largest |lambda| is zero to round-off (the zero eigenvalue of a motion
+    nothing restores), refused as "marginally stable" on either side of zero; -1e-6 1/s is
+    stable; a growing
+    pair is named by its frequency and growth rate (the undamped F-rail/magnet mode of
+    ``bridge.damping.zeta: 0``, 76.9 Hz at +7.1 1/s); a slow real growth of 1e-3 1/s is
+    unstable, not marginal."""
+    from maglev_bridge.interaction.stability import poles_of
+
+    pairs = [-2.0 + 2j * np.pi * 10.0, -5.0 + 2j * np.pi * 100.0]
+    lam = np.array(pairs + [z.conjugate() for z in pairs] + extra, dtype=complex)
+    p = poles_of(lam)
+    if says is None:
+        assert p.stable and not p.marginal
+    else:
+        assert not p.stable and says in p.verdict()

@@ -104,6 +104,7 @@ def _stability(train, ctrl, track) -> dict[str, Any]:
         "least_damped_freq_hz": p.freq,
         "least_damped_zeta": p.zeta,
         "max_real_part": p.max_real,
+        "verdict": "stable" if p.stable else p.verdict(),
     }
 
 
@@ -192,11 +193,7 @@ def run_case(
         stability["least_damped_freq_hz"], 100 * stability["least_damped_zeta"],
     )  # fmt: skip
     if not stability["stable"]:
-        raise SimulationError(
-            f"case {name}: the linearised coupled system is unstable (pole at "
-            f"{stability['least_damped_freq_hz']:.2f} Hz, damping ratio "
-            f"{100 * stability['least_damped_zeta']:.2f} %)"
-        )
+        raise SimulationError(f"case {name}: {stability['verdict']}")
     seed, speed = case.get("irregularity_seed"), case["speed_kmh"] / 3.6
     profile = None if seed is None else _profile(sections, seed, train, sim, speed, track.length)
     t0 = time.perf_counter()

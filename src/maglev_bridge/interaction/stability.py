@@ -27,6 +27,8 @@ import numpy as np
 from ..vehicle.control import Controller
 from ..vehicle.train import POINTS_PER_MODULE, Train
 
+MARGINAL = 1e-12  # a real part within this share of the largest |pole| is zero (round-off)
+
 
 @dataclass(frozen=True)
 class Poles:
@@ -39,7 +41,31 @@ class Poles:
 
     @property
     def stable(self) -> bool:
-        return self.max_real < 0.0
+        """Every pole decays: real parts below zero, beyond round-off (``marginal``)."""
+        return self.max_real < 0.0 and not self.marginal
+
+    @property
+    def marginal(self) -> bool:
+        """A rightmost pole at zero to round-off (``MARGINAL`` of the largest |lambda|): a
+        motion nothing restores, neither growing nor decaying."""
+        scale = float(np.abs(self.eigenvalues).max(initial=1.0))
+        return abs(self.max_real) <= MARGINAL * scale
+
+    def verdict(self) -> str:
+        """What a refusal says: marginal, or the growing pole's frequency and growth rate."""
+        right = self.eigenvalues[int(np.argmax(self.eigenvalues.real))]
+        if self.marginal:
+            return (
+                f"the linearised coupled system is marginally stable: a pole at "
+                f"{right.real:+.1e} 1/s, zero to round-off (a motion nothing restores: check the "
+                "controller gains)"
+            )
+        which = f"a pole at {abs(right) / (2 * np.pi):.2f} Hz" if right.imag else "a real pole"
+        return (
+            f"the linearised coupled system is unstable: {which} grows at {right.real:+.3g} 1/s "
+            f"(least-damped oscillatory pole {self.freq:.2f} Hz, damping ratio "
+            f"{100 * self.zeta:.2f} %)"
+        )
 
 
 def state_matrix(

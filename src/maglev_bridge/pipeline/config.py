@@ -107,9 +107,8 @@ def validate(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> dict[s
 
     messages = schema_messages(config, schema_path) or variant_messages(config, schema_path)
     if not messages:
-        later = identification_messages(config, schema_path) + uq_messages(config)
-        bad_set = any("'identification.identified." in m or ".key':" in m for m in later)
-        messages = ([] if bad_set else _case_messages(config)) + later
+        ident, blocking = identification_messages(config, schema_path)
+        messages = ([] if blocking else _case_messages(config)) + ident + uq_messages(config)
     if messages:
         raise ConfigError("invalid configuration:\n  " + "\n  ".join(messages))
     return config

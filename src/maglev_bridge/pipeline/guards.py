@@ -307,15 +307,19 @@ def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list
     return out
 
 
-def identification_messages(config: dict[str, Any], schema_path: Any = None) -> list[str]:
-    """Problems of the ``identification`` section, each naming its key: an unknown whose key is
-    not a config value, a range with min >= max, a range end or choice that the config schema
-    or the time-step guard refuses at that key (a negative damping, a load model that does not
-    exist, an observer too fast for dt), a fit row that is not a reported id."""
+def identification_messages(
+    config: dict[str, Any], schema_path: Any = None
+) -> tuple[list[str], bool]:
+    """(problems, blocking): problems of the ``identification`` section, each naming its key:
+    an unknown whose key is not a config value, a range with min >= max, a range end or choice
+    that the config schema or the time-step guard refuses at that key (a negative damping, a
+    load model that does not exist, an observer too fast for dt), a fit row that is not a
+    reported id, an identified value that is not its unknown's. ``blocking``: one of them is a
+    key or an identified value, so the identified variants cannot be built."""
     ident = config.get("identification")
     if not ident:
-        return []
-    problems = []
+        return [], False
+    problems, blocking = [], False
     base = {k: config[k] for k in config if k != "identification"}
     for name, u in ident["unknowns"].items():
         where = f"identification.unknowns.{name}"
@@ -331,6 +335,7 @@ def identification_messages(config: dict[str, Any], schema_path: Any = None) -> 
                 trial = set_key(base, u["key"], v)
             except (KeyError, IndexError, ValueError, TypeError):
                 problems.append(f"config key '{where}.key': {u['key']!r} is not a config value")
+                blocking = True
                 break
             section = u["key"].split(".")[0]  # only its section can break: validated alone
             own = schema_messages({section: trial[section]}, schema_path or SCHEMA)
@@ -346,6 +351,7 @@ def identification_messages(config: dict[str, Any], schema_path: Any = None) -> 
         for row in ident["fit"]
         if row not in known
     ]
+    before = len(problems)
     for name, value in ident.get("identified", {}).items():
         where = f"config key 'identification.identified.{name}'"
         u = ident["unknowns"].get(name)
@@ -362,7 +368,7 @@ def identification_messages(config: dict[str, Any], schema_path: Any = None) -> 
                 f"{where}: {value!r} is not a number within its unknown's range (allowed "
                 f"range [{lo}, {hi}], identification.unknowns.{name}.range)"
             )
-    return problems
+    return problems, blocking or len(problems) > before
 
 
 def uq_messages(config: dict[str, Any]) -> list[str]:
