@@ -74,7 +74,7 @@ def static_flexibility(
     ``flex_{name}`` (2 len(rows[name]), 2 len(load_nodes)); restrained DOFs have none (0).
     For the augmentation: ``flex_springs`` (n_springs, 2 len(load_nodes)), the stretch of every
     spring (upper minus lower node uz) under the same unit loads, and ``flex2_loaded``, the
-    mass-weighted square X^T M X of the solutions X = K^-1 L [m^2 kg / N^2 = s^2 m/N]."""
+    mass-weighted square X^T M X of the solutions X = K^-1 L [kg m^2 / N^2 = s^4 / kg]."""
     K, M = assemble(mesh)
     free = free_dofs(mesh)
     where = np.full(mesh.n_dof, -1)
