@@ -228,3 +228,11 @@ def _table_of(basis):
         return shape_table(nodal, "girder", 0, np.arange(V.shape[1]), 0.8, 0.01, "point")[2]
 
     return table_of
+
+
+def test_the_augmentation_without_its_cut_off_is_refused():
+    """``augmented`` with no pseudo-mode cut-off would silently be the static correction."""
+    _, _, _, _, basis, modes = beam(3)
+    with pytest.raises(ValueError, match="modal.augmented_f_max must be above 0 Hz"):
+        modal_track(basis, modes, {"zeta": 0.0, "f_pair": [7, 70]}, 0.8, 0.01, "point",
+                    truncation="augmented")  # fmt: skip

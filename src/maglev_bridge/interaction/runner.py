@@ -175,11 +175,12 @@ def run_case(
     sim = _simulation(case, sections, basis)
     fastener = sections["track"]["fastener_damping"] if basis["springs"].size else 0.0
     modes = case_modes(basis, case)
+    truncation = case_truncation(case, sections)
     track = modal_track(
         basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"],
         load_model=em["load_model"], fastener_damping=fastener,
-        truncation=case_truncation(case, sections),
-        augmented_f_max=sections["modal"].get("augmented_f_max", 0.0),
+        truncation=truncation,
+        augmented_f_max=sections["modal"]["augmented_f_max"] if truncation == "augmented" else 0.0,
     )  # fmt: skip
     size = _guard(name, case, sim, track.omega / (2 * np.pi), sections, train, track.length)
     stability = _stability(train, ctrl, track)

@@ -195,6 +195,8 @@ def modal_track(
     ``augmented_f_max`` [Hz] as modal co-ordinates after the kept modes, ``none`` neither."""
     if truncation not in res.TRUNCATIONS:
         raise ValueError(f"modal.truncation must be one of {res.TRUNCATIONS}, got {truncation!r}")
+    if truncation == "augmented" and not augmented_f_max > 0:
+        raise ValueError(f"modal.augmented_f_max must be above 0 Hz, got {augmented_f_max!r}")
     needs = {"static": "flex_loaded", "augmented": "flex2_loaded"}.get(truncation)
     if needs and needs not in basis:
         raise ValueError(
