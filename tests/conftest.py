@@ -164,6 +164,30 @@ def cli(*args: str, cwd: Path = ROOT) -> subprocess.CompletedProcess:
     )
 
 
+def descendants(pid: int) -> list[tuple[int, str]]:
+    """The processes below ``pid`` (children, theirs, ...), as (pid, command line), found by
+    walking the process tree from /proc: a test signals only processes it started, never one
+    found by a machine-wide name (another clone's jobs run on the same machine)."""
+    children: dict[int, list[int]] = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            text = stat.read_text()
+        except OSError:  # ended while we looked
+            continue
+        ppid = int(text.rsplit(")", 1)[1].split()[1])  # field 4; the name may hold spaces
+        children.setdefault(ppid, []).append(int(stat.parent.name))
+    out, todo = [], list(children.get(pid, []))
+    while todo:
+        child = todo.pop()
+        try:
+            cmdline = (Path("/proc") / str(child) / "cmdline").read_bytes()
+        except OSError:
+            continue
+        out.append((child, cmdline.replace(b"\0", b" ").decode(errors="replace")))
+        todo.extend(children.get(child, []))
+    return out
+
+
 def snakemake_in(workdir: Path, *args: str, cores: int = 2) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "snakemake", "--cores", str(cores), *args],

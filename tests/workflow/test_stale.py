@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, SMOKE, SMOKE_TARGETS, snakemake_in
+from conftest import ROOT, SMOKE, SMOKE_TARGETS, descendants, snakemake_in
 
 TARGETS = [  # the smoke targets, Table 1, two figures, and a job below the compiled kernel only
     *SMOKE_TARGETS,
@@ -180,15 +180,15 @@ def test_a_failed_job_after_a_config_change_is_rerun_not_kept(work):
 
 def test_a_killed_simulation_after_a_config_change_is_rerun_not_kept(work):
     """A new dt, and the simulate process killed (as the OOM killer would) while it runs: the
-    next dry run schedules the simulation and its metrics again."""
+    next dry run schedules the simulation and its metrics again. The victim is a descendant of
+    the snakemake process this test started (never a process found by name machine-wide)."""
     (work / "dt.yaml").write_text("simulation: {dt: 2.0e-4}\n")
     target = "results/metrics/A_100.json"
     cmd = [sys.executable, "-m", "snakemake", "--cores", "1", target, *SMOKE, "dt.yaml"]
     proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline, victim = time.monotonic() + 120, None
     while victim is None and proc.poll() is None and time.monotonic() < deadline:
-        ps = subprocess.run(["pgrep", "-f", "simulate.py"], capture_output=True, text=True)
-        pids = [int(p) for p in ps.stdout.split() if int(p) != proc.pid]
+        pids = [p for p, cmdline in descendants(proc.pid) if "simulate.py" in cmdline]
         victim = pids[0] if pids else None
         time.sleep(0.05)
     assert victim is not None, "the simulate job never started"
