@@ -2,7 +2,7 @@
 # Table of contents only: configuration, rule files, final targets.
 from snakemake.utils import min_version
 
-min_version("8.0")
+min_version("9.0")
 
 
 configfile: "workflow/config/config.yaml"
@@ -21,6 +21,7 @@ include: "workflow/rules/studies.smk"
 include: "workflow/rules/identification.smk"
 include: "workflow/rules/uq.smk"
 include: "workflow/rules/paper.smk"
+include: "workflow/rules/provenance.smk"  # last: checks results against every rule
 
 
 rule all:

@@ -155,13 +155,57 @@ def test_an_input_without_manifest_is_refused_naming_it(tmp_path):
         prov.check_inputs(expected)
 
 
-def test_a_truncated_result_is_found_and_removed(tmp_path):
-    _made(tmp_path)
-    result = tmp_path / "results" / "x.json"
-    assert prov.damaged_outputs(tmp_path) == {}
-    result.write_text('{"val')
-    lines = prov.remove_damaged(tmp_path, dry_run=True)
-    assert len(lines) == 1 and "results/x.json: 5 bytes, but rule `maker` wrote 15" in lines[0]
-    assert result.exists()  # a dry run removes nothing
-    prov.remove_damaged(tmp_path)
-    assert not result.exists() and prov.damaged_outputs(tmp_path) == {}
+def _job(tmp_path: Path, monkeypatch) -> tuple[str, str, list[str]]:
+    """(fingerprint, manifest, outputs) of one finished job in ``tmp_path`` (the cwd)."""
+    monkeypatch.chdir(tmp_path)
+    outputs = ["results/x.json", "results/y.csv"]
+    for path, text in zip(outputs, ('{"value": 1.0}\n', "a,b\n1,2\n"), strict=True):
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        Path(path).write_text(text)
+    manifest = "results/provenance/maker.json"
+    prov.write_manifest(manifest, "maker", {}, {}, {"fingerprint": "f" * 64, "inputs": {}}, outputs)
+    return "f" * 64, manifest, outputs
+
+
+def test_a_current_job_is_not_stale_and_its_digests_are_cached(tmp_path, monkeypatch):
+    fp, manifest, outputs = _job(tmp_path, monkeypatch)
+    digests = prov.DigestCache()
+    assert prov.stale_job(fp, manifest, outputs, digests) is None
+    digests.save()
+    again = prov.DigestCache()
+    assert set(again.known) == set(outputs)
+    assert prov.stale_job(fp, manifest, outputs, again) is None and not again.changed
+
+
+@pytest.mark.parametrize(
+    "damage, why",
+    [
+        ("fingerprint", "with fingerprint ffffffffffff, this config and code give 000000000000"),
+        ("no manifest", "missing or unreadable manifest"),
+        ("truncated", "results/y.csv: 3 bytes, but rule `maker` wrote 8"),
+        ("same size", "results/y.csv: changed after rule `maker` wrote it (same size"),
+    ],
+)
+def test_a_stale_job_says_why(tmp_path, monkeypatch, damage, why):
+    """Each way a result stops being current; the same-size edit is found through a digest
+    cache made before it (an edit in place changes the file's ctime)."""
+    fp, manifest, outputs = _job(tmp_path, monkeypatch)
+    digests = prov.DigestCache()
+    assert prov.stale_job(fp, manifest, outputs, digests) is None
+    if damage == "fingerprint":
+        fp = "0" * 64
+    elif damage == "no manifest":
+        Path(manifest).unlink()
+    elif damage == "truncated":
+        Path(outputs[1]).write_text("a,b")
+    else:
+        Path(outputs[1]).write_text("a,b\n1,3\n")
+    assert why in prov.stale_job(fp, manifest, outputs, digests)
+
+
+def test_a_job_with_no_output_left_is_not_stale(tmp_path, monkeypatch):
+    """Snakemake rebuilds missing outputs by itself."""
+    fp, manifest, outputs = _job(tmp_path, monkeypatch)
+    for path in outputs:
+        Path(path).unlink()
+    assert prov.stale_job(fp, manifest, outputs, prov.DigestCache()) is None

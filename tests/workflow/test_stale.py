@@ -6,6 +6,7 @@ Runs happen in a private copy of the workflow whose ``src/`` and ``workflow/`` a
 links), so a test may edit code without touching the checkout.
 """
 
+import json
 import os
 import shutil
 import signal
@@ -122,16 +123,26 @@ MODULES = [  # one per floor, a module imported by name (drawings) and one every
 
 @pytest.mark.parametrize("module", MODULES)
 def test_a_code_change_reruns_exactly_the_rules_that_import_it(work, built_plan, module):
-    """A comment appended to one module: Snakemake reruns exactly the jobs whose code input
+    """A statement appended to one module: Snakemake reruns exactly the jobs whose code input
     (their adapter's import closure) holds it, and what is downstream of them."""
     path = f"src/maglev_bridge/{module}"
     holders = {n for n, j in built_plan.items() if path in j["inputs"]}
     assert holders, f"no job of the targets runs {path}"
     with open(work / path, "a") as f:
-        f.write("# a comment: code changed\n")
+        f.write("CODE_CHANGED = True\n")
     after = plan(work)
     assert roots(after) <= holders
     assert scheduled(after) == downstream(after, holders)
+
+
+def test_a_comment_reruns_nothing(work):
+    """Comments and blank lines in a module and an adapter (and a re-wrapped line) do not
+    execute: nothing reruns (``provenance.code_digest``), although the files are newer than
+    every result."""
+    for path in ("src/maglev_bridge/pipeline/io.py", "workflow/scripts/simulate.py"):
+        with open(work / path, "a") as f:
+            f.write("\n# a comment only\n\n")
+    assert scheduled(plan(work)) == set()
 
 
 SMOKE_CASES = ("A_100", "A_100_L7.2", "B_100")
@@ -197,25 +208,101 @@ def test_a_killed_simulation_after_a_config_change_is_rerun_not_kept(work):
     assert {"simulate[case=A_100]", "metrics[case=A_100]"} <= scheduled(plan(work, "dt.yaml"))
 
 
-def test_a_truncated_basis_is_removed_and_rebuilt_to_the_same_bytes(work):
-    basis = work / "results/modal/A.npz"
-    data = basis.read_bytes()
+def test_a_truncated_basis_is_rebuilt_with_its_table_to_the_same_bytes(work):
+    """A cut basis: its job (and so its sibling, the mode table, edited here too) reruns in the
+    same run, and what reads it after that."""
+    basis, table = work / "results/modal/A.npz", work / "results/tables/modes_A.csv"
+    data, rows = basis.read_bytes(), table.read_text()
     basis.write_bytes(data[: len(data) // 2])
+    table.write_text(rows.replace("bending", "b3nding", 1))  # same size: a digest sees it
     run = snakemake_in(work, *TARGETS, *SMOKE)
     assert run.returncode == 0, run.stderr[-3000:]
-    assert "damaged result results/modal/A.npz" in run.stderr
-    assert "rule `modal` wrote" in run.stderr
-    assert basis.read_bytes() == data
+    assert "results/modal/A.npz and its job's other outputs to rebuild" in run.stderr
+    assert "but rule `modal` wrote" in run.stderr
+    assert basis.read_bytes() == data and table.read_text() == rows
+    assert scheduled(plan(work)) == set()
+
+
+def test_a_final_result_edited_in_place_is_rebuilt(work):
+    """A metrics file with one digit changed (same size): rebuilt, not kept as current."""
+    metrics = work / "results/metrics/B_100.json"
+    text = metrics.read_text()
+    digit = next(i for i, c in enumerate(text) if c.isdigit() and c != "9")
+    metrics.write_text(text[:digit] + str(int(text[digit]) + 1) + text[digit + 1 :])
+    assert scheduled(plan(work)) == {"metrics[case=B_100]"}
+    run = snakemake_in(work, *TARGETS, *SMOKE)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert metrics.read_text() == text
 
 
 def test_an_input_changed_in_place_is_refused_naming_it(work):
-    """Bytes of the basis overwritten, its size kept (no size check sees it): the next job that
-    reads it refuses, naming the file and the rule that wrote it."""
+    """Bytes of the basis overwritten, its size kept, and the job that reads it run alone
+    (``--allowed-rules``: the check before the DAG cannot rebuild the basis): the job refuses,
+    naming the file and the rule that wrote it."""
     basis = work / "results/modal/A.npz"
     data = bytearray(basis.read_bytes())
     middle = len(data) // 2
     data[middle : middle + 8] = bytes(b ^ 0xFF for b in data[middle : middle + 8])
     basis.write_bytes(bytes(data))
-    run = snakemake_in(work, "--forcerun", "table2", "results/tables/table2.csv", *SMOKE)
+    run = snakemake_in(
+        work, "--forcerun", "table2", "--allowed-rules", "table2", "results/tables/table2.csv",
+        *SMOKE,
+    )  # fmt: skip
     assert run.returncode != 0
     assert "results/modal/A.npz: changed after rule `modal` wrote it" in run.stdout + run.stderr
+
+
+@pytest.mark.parametrize("records", ["removed", "cleaned"])
+def test_without_snakemakes_records_a_config_change_still_reruns(work, records):
+    """``rm -rf .snakemake`` or ``--cleanup-metadata``: a new dt reruns the runs and their
+    metrics (the manifests hold each job's fingerprint), and an unstable zeta = 0 fails naming
+    the case instead of "Nothing to be done"."""
+    if records == "removed":
+        shutil.rmtree(work / ".snakemake")
+    else:
+        outputs = [str(p.relative_to(work)) for p in (work / "results").rglob("*") if p.is_file()]
+        run = snakemake_in(work, "--cleanup-metadata", *outputs, *SMOKE)
+        assert run.returncode == 0, run.stderr[-3000:]
+    assert scheduled(plan(work)) == set()
+    (work / "dt.yaml").write_text("simulation: {dt: 2.0e-4}\n")
+    runs = {f"{rule}[case={c}]" for c in SMOKE_CASES for rule in ("simulate", "metrics")}
+    assert runs <= scheduled(plan(work, "dt.yaml"))
+    (work / "z0.yaml").write_text("bridge: {damping: {zeta: 0.0}}\n")
+    run = snakemake_in(work, "results/metrics/A_100.json", *SMOKE, "z0.yaml")
+    assert run.returncode != 0
+    assert "case A_100: the linearised coupled system is unstable" in run.stdout + run.stderr
+
+
+@pytest.mark.parametrize("mtimes", ["kept", "new"])
+def test_finished_results_copied_to_another_clone_leave_nothing_to_do(built, tmp_path, mtimes):
+    """``cp -a`` (mtimes kept) and ``cp -r`` (new mtimes) of the whole project, Snakemake's
+    records left behind, to another path: nothing to do there."""
+    copy = tmp_path / "clone"
+    copier = shutil.copy2 if mtimes == "kept" else shutil.copy
+    shutil.copytree(built, copy, symlinks=True, copy_function=copier,
+                    ignore=shutil.ignore_patterns(".snakemake"))  # fmt: skip
+    assert scheduled(plan(copy)) == set()
+
+
+def test_jobs_run_the_workflows_own_code_not_the_installed_package(work):
+    """The copy's ``src/`` edited (a 2nd-order low-pass instead of the 4th): the rerun metrics
+    are those of the edited code. Every job imports the copy's package, although this test's
+    interpreter has the checkout's installed (the jobs inherit the Snakefile's PYTHONPATH)."""
+    metrics = work / "results/metrics/A_100.json"
+    before = json.loads(metrics.read_text())["bridge_acc20_max"]
+    signals = work / "src/maglev_bridge/analysis/signals.py"
+    text = signals.read_text()
+    assert "\nFILTER_ORDER = 4\n" in text
+    signals.write_text(text.replace("\nFILTER_ORDER = 4\n", "\nFILTER_ORDER = 2\n"))
+    run = snakemake_in(work, str(metrics.relative_to(work)), *SMOKE)
+    assert run.returncode == 0, run.stderr[-3000:]
+    after = json.loads(metrics.read_text())["bridge_acc20_max"]
+    assert abs(after / before - 1) > 1e-3  # 0.0346 -> 0.0328 m/s^2 on the smoke config
+
+
+def test_a_job_importing_another_checkouts_package_is_refused(tmp_path):
+    from maglev_bridge.pipeline.provenance import ProvenanceError, check_package
+
+    check_package(ROOT)  # this test's own package: accepted
+    with pytest.raises(ProvenanceError, match=f"{ROOT}/src/maglev_bridge.*{tmp_path}/src"):
+        check_package(tmp_path)

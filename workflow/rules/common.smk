@@ -14,7 +14,14 @@ for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 
 import numpy as np
 
-sys.path.insert(0, str(Path(workflow.basedir) / "src"))  # the package, also without install
+# The package, also without install, and the workflow's own: this process imports it from src/,
+# and so does every job (a job inherits PYTHONPATH, which precedes an install of another
+# checkout; provenance.check_package refuses a job that imports any other).
+_SRC_DIR = str(Path(workflow.basedir) / "src")
+sys.path.insert(0, _SRC_DIR)
+if os.environ.get("PYTHONPATH", "").split(os.pathsep)[0] != _SRC_DIR:
+    os.environ["PYTHONPATH"] = os.pathsep.join(
+        p for p in (_SRC_DIR, os.environ.get("PYTHONPATH")) if p)
 from maglev_bridge.interaction.timestep import job_memory_mb
 from maglev_bridge.pipeline.cases import case_sections as _case_sections, expand as expand_studies
 from maglev_bridge.pipeline.cases import identified_name, modal_sections, structure_length
@@ -107,9 +114,34 @@ def _producer(path):
     return next((r for r in workflow.rules if r.name in PARAMS and r.is_producer(path)), None)
 
 
+CODE_DIRS = (SRC, SCRIPTS)  # Python whose comments do not execute (the paper's are its text)
+
+
 @functools.cache
 def _source_digest(path):
-    return prov.file_digest(path) if Path(path).is_file() else "missing"
+    """A source file's fingerprint: its bytes' digest, a module's without comments."""
+    if not Path(path).is_file():
+        return "missing"
+    if path.endswith(".py") and any(Path(path).resolve().is_relative_to(d.resolve())
+                                    for d in CODE_DIRS):
+        return prov.code_digest(path)
+    return prov.file_digest(path)
+
+
+@functools.cache
+def input_jobs(rule_name, wildcard_items):
+    """The inputs of the job of ``rule_name`` with these wildcards, each as (path, the rule
+    that makes it or None for a source file, that job's wildcards as sorted items); the
+    cache-only inputs left out."""
+    made_by = workflow.get_rule(rule_name)
+    out = []
+    for f in map(str, made_by.expand_input(dict(wildcard_items))[0]):
+        if f in CACHE_ONLY:  # warms a cache; what it computes is in the code inputs already
+            continue
+        maker = _producer(f)
+        items = tuple(sorted(maker.get_wildcards(f).items())) if maker is not None else ()
+        out.append((f, maker.name if maker is not None else None, items))
+    return tuple(out)
 
 
 @functools.cache
@@ -118,22 +150,16 @@ def job_provenance(rule_name, wildcard_items):
     inputs' fingerprints, recursively; a source file's is its content digest) and, per input,
     the fingerprint and manifest it must have. Computed from the config and the sources
     alone, before any job runs."""
-    wildcards = dict(wildcard_items)
-    made_by = workflow.get_rule(rule_name)
     inputs = {}
-    for f in map(str, made_by.expand_input(wildcards)[0]):
-        if f in CACHE_ONLY:  # warms a cache; what it computes is in the code inputs already
-            continue
-        maker = _producer(f)
+    for f, maker, items in input_jobs(rule_name, wildcard_items):
         if maker is None:
             inputs[f] = {"fingerprint": _source_digest(f)}
         else:
-            w = dict(maker.get_wildcards(f))
             inputs[f] = {
-                "fingerprint": job_provenance(maker.name, tuple(sorted(w.items())))["fingerprint"],
-                "manifest": prov.manifest_path(maker.name, w),
+                "fingerprint": job_provenance(maker, items)["fingerprint"],
+                "manifest": prov.manifest_path(maker, dict(items)),
             }
-    params = {k: _evaluate(v, wildcards) for k, v in PARAMS[rule_name].items()}
+    params = {k: _evaluate(v, dict(wildcard_items)) for k, v in PARAMS[rule_name].items()}
     fp = prov.fingerprint(rule_name, params, {p: v["fingerprint"] for p, v in inputs.items()})
     return prov.canonical({"fingerprint": fp, "inputs": inputs})
 
@@ -424,10 +450,3 @@ def paper_inputs(with_uq):
         return out
 
     return inputs
-
-
-# A result that lost bytes after its job wrote it (a full disk, a copy cut short) is removed
-# before the DAG is built, so it is rebuilt instead of being read (provenance.remove_damaged).
-if workflow.is_main_process:
-    for _line in prov.remove_damaged(dry_run=workflow.dryrun):
-        print(f"maglev-bridge: damaged result {_line}", file=sys.stderr)

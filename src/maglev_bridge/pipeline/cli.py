@@ -17,7 +17,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-ROOT = Path(__file__).resolve().parents[3]
+ROOT = Path(__file__).resolve().parents[3]  # the project whose src/ this package is
 CONFIG = ROOT / "workflow" / "config" / "config.yaml"
 RUN_DIR = Path("results") / "cli"  # where `run` writes (never a file of the DAG)
 
@@ -369,7 +369,48 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def project_of(folder: Path) -> Path | None:
+    """The project ``folder`` lies in: its nearest ancestor (itself included) with a
+    ``Snakefile`` and ``src/maglev_bridge``; None outside any."""
+    for base in (folder, *folder.parents):
+        if (base / "Snakefile").is_file() and (base / "src" / "maglev_bridge").is_dir():
+            return base.resolve()
+    return None
+
+
+REEXEC = "MAGLEV_BRIDGE_CLI_PROJECT"  # set on the re-executed command: the project it runs
+
+
+def own_code(argv: list[str]) -> None:
+    """Run the code of the project the working directory is in: a copy of the project that
+    uses another checkout's venv imports that checkout's package, so the command re-executes
+    itself with this project's src/ first on PYTHONPATH; if that still imports another
+    package, it is refused naming both paths (``provenance.check_package``)."""
+    import os
+
+    project = project_of(Path.cwd())
+    if project is None or project == ROOT:
+        return
+    if os.environ.get(REEXEC) == str(project):
+        from .provenance import check_package
+
+        check_package(project)  # raises: PYTHONPATH did not reach the import
+    env = dict(os.environ, **{REEXEC: str(project)})
+    env["PYTHONPATH"] = os.pathsep.join(
+        p for p in (str(project / "src"), os.environ.get("PYTHONPATH")) if p
+    )
+    os.execve(sys.executable, [sys.executable, "-m", "maglev_bridge", *argv], env)
+
+
 def main(argv: list[str] | None = None) -> int:
+    if argv is None:  # a command, not a call in process
+        from .provenance import ProvenanceError
+
+        try:
+            own_code(sys.argv[1:])
+        except ProvenanceError as e:
+            print(f"maglev-bridge: {e}", file=sys.stderr)
+            return 2
     args = parser().parse_args(argv)
     from .config import ConfigError
 

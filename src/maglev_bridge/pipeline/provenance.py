@@ -14,6 +14,10 @@
   its outputs: fingerprint, params, the fingerprints of its inputs, and each output's size and
   digest. A job checks its inputs against their producers' manifests before it reads them, and
   refuses, naming the files, a result whose content or fingerprint is not the one expected.
+* Before the DAG is built (``workflow/rules/provenance.smk``), every job the targets need is
+  checked the same way (``stale_job``): one whose outputs were made from other values or code,
+  lack a manifest, or lost or changed bytes is rebuilt with all its outputs, whether or not
+  Snakemake's own records (``.snakemake/``) are there.
 """
 
 from __future__ import annotations
@@ -22,6 +26,8 @@ import ast
 import functools
 import hashlib
 import json
+import os
+import tokenize
 from collections.abc import Iterable, Mapping
 from contextlib import contextmanager
 from pathlib import Path
@@ -163,6 +169,16 @@ def file_digest(path: Path | str) -> str:
         return hashlib.file_digest(f, "sha256").hexdigest()
 
 
+def code_digest(path: Path | str) -> str:
+    """SHA-256 (hex) of a Python module's tokens without its comments and blank lines: what
+    executes. A comment or a re-wrapped line reruns nothing; a docstring is a value and counts.
+    (Not for the paper's source: its comments are the text of its cells.)"""
+    skip = {tokenize.COMMENT, tokenize.NL}
+    with open(path, "rb") as f:
+        tokens = [(t.type, t.string) for t in tokenize.tokenize(f.readline) if t.type not in skip]
+    return digest(tokens)
+
+
 def fingerprint(rule: str, params: Mapping[str, Any], inputs: Mapping[str, str]) -> str:
     """A job's fingerprint: its rule, its params and its inputs' fingerprints."""
     return digest({"rule": rule, "params": params, "inputs": inputs})
@@ -265,35 +281,90 @@ def write_manifest(
     tmp.replace(path)
 
 
-def damaged_outputs(root: Path | str = ".") -> dict[str, str]:
-    """Result files that no longer have the size their job's manifest records (truncated or
-    rewritten after the job), path -> what is wrong: a cheap check before the DAG is built."""
-    out = {}
-    for manifest in sorted(Path(root, MANIFESTS).rglob("*.json")):
+class DigestCache:
+    """SHA-256 of result files, remembered per (size, mtime, ctime, inode) in
+    ``results/provenance/.digests`` so that checking every output before the DAG is built
+    reads only what changed (ctime cannot be set back: an edit in place is always hashed
+    again). A lost or unreadable cache is rebuilt; it is never a reason to trust a file."""
+
+    def __init__(self, root: Path | str = "."):
+        self.path = Path(root, MANIFESTS, ".digests")
+        self.root = Path(root)
         try:
-            record = json.loads(manifest.read_text())
+            self.known: dict[str, list] = json.loads(self.path.read_text())
         except (OSError, ValueError):
-            continue
-        for path, written in record.get("outputs", {}).items():
-            file = Path(root, path)
-            if file.is_file() and file.stat().st_size != written["bytes"]:
-                out[path] = (
-                    f"{file.stat().st_size} bytes, but rule `{record['rule']}` wrote "
-                    f"{written['bytes']} ({manifest.relative_to(root)})"
-                )
-    return out
+            self.known = {}
+        self.changed = False
+
+    def digest(self, path: str) -> str:
+        st = Path(self.root, path).stat()
+        key = [st.st_size, st.st_mtime_ns, st.st_ctime_ns, st.st_ino]
+        cached = self.known.get(path)
+        if cached is not None and cached[:4] == key:
+            return cached[4]
+        value = file_digest(Path(self.root, path))
+        self.known[path], self.changed = [*key, value], True
+        return value
+
+    def save(self) -> None:
+        if not self.changed:
+            return
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = self.path.with_name(f".digests.{os.getpid()}.tmp")
+        tmp.write_text(json.dumps(self.known, sort_keys=True))
+        tmp.replace(self.path)
 
 
-def remove_damaged(root: Path | str = ".", dry_run: bool = False) -> list[str]:
-    """Delete every damaged result (``damaged_outputs``) and its manifest, so that Snakemake
-    rebuilds it when a target needs it; one line per file, saying what was (or, in a dry run,
-    would be) removed."""
-    lines = []
-    for path, why in damaged_outputs(root).items():
-        lines.append(f"{path}: {why}: {'would be removed' if dry_run else 'removed'}, to rebuild")
-        if not dry_run:
-            Path(root, path).unlink()
-    return lines
+def stale_job(
+    expected: str,
+    manifest: str,
+    outputs: Iterable[str],
+    digests: DigestCache,
+) -> str | None:
+    """Why the existing outputs of a job are not what this config and code make: no manifest
+    (an interrupted job, or one from before manifests), a manifest of another fingerprint, or
+    an output whose size or bytes are not the ones the job wrote. None when every output that
+    exists is current (missing ones Snakemake rebuilds by itself)."""
+    present = [o for o in outputs if Path(digests.root, o).is_file()]
+    if not present:
+        return None
+    try:
+        record = _read_manifest(Path(digests.root, manifest))
+    except ProvenanceError as e:
+        return f"{e}: its job did not finish, or ran before this check"
+    rule = record["rule"]
+    if record["fingerprint"] != expected:
+        return (
+            f"made by a job of rule `{rule}` with fingerprint {record['fingerprint'][:12]}, "
+            f"this config and code give {expected[:12]}"
+        )
+    for path in present:
+        written = record["outputs"].get(path)
+        size = Path(digests.root, path).stat().st_size
+        if written is None:
+            return f"{path} is not an output of {manifest}"
+        if size != written["bytes"]:
+            return f"{path}: {size} bytes, but rule `{rule}` wrote {written['bytes']} ({manifest})"
+        if digests.digest(path) != written["sha256"]:
+            return f"{path}: changed after rule `{rule}` wrote it (same size, other bytes)"
+    return None
+
+
+def check_package(root: Path | str) -> None:
+    """Refuse to run a job whose ``maglev_bridge`` is not the one under ``root``/src, the code
+    its fingerprint digests (a copy of the project run with another checkout's venv would
+    otherwise run that checkout's code under this one's manifests)."""
+    import maglev_bridge
+
+    expected = (Path(root) / "src" / PACKAGE).resolve()
+    actual = Path(maglev_bridge.__file__).resolve().parent
+    if actual != expected:
+        raise ProvenanceError(
+            f"this job imports {PACKAGE} from {actual}, but the workflow's code (the code its "
+            f"fingerprint digests) is {expected}: run snakemake from the workflow's folder with "
+            f"PYTHONPATH unset (the Snakefile puts {expected.parent} first), or install this "
+            f"checkout (make setup)"
+        )
 
 
 def declared_params(sm: Any) -> dict[str, Any]:
@@ -303,7 +374,8 @@ def declared_params(sm: Any) -> dict[str, Any]:
 
 @contextmanager
 def job(sm: Any):
-    """The frame of every Snakemake adapter: log to the rule's log, refuse inputs that do not
+    """The frame of every Snakemake adapter: log to the rule's log, refuse to run another
+    checkout's package (``check_package``) and inputs that do not
     match their provenance, run the stage, then write the job's manifest. A rule without a
     ``provenance`` param (one a user wrote without ``job_params``) is only logged."""
     from . import io
@@ -311,6 +383,7 @@ def job(sm: Any):
 
     provenance = sm.params.get("provenance")
     with log_to(sm.log[0] if sm.log else None):
+        check_package(Path(os.path.normpath(sm.scriptdir)).parents[1])  # workflow/scripts
         if provenance is not None:
             io.PRODUCERS.update(producers(provenance))
             check_inputs(provenance)
