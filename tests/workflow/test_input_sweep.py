@@ -1,5 +1,6 @@
-"""Every leaf of the smoke config mutated (negative, zero, a million times larger, a word, a
-list emptied or reversed), one at a time, and validated as the DAG validates it
+"""Every leaf of the smoke config mutated (negative, zero, a million times larger, 1e30, NaN,
++-inf, null, an integer as a float, a word, a list emptied or reversed), one at a time, and
+validated as the DAG validates it
 (``config.validate``): no mutation may crash, and a refusal's first message names the mutated
 key or a parent of it. Every accepted mutation is then dry-run by Snakemake (``snakemake -n``
 of rule all), batched: the mutations of distinct leaves in one config, a failing batch split
@@ -28,6 +29,10 @@ def smoke() -> dict[str, Any]:
     return merge(*read)
 
 
+def default() -> dict[str, Any]:
+    return yaml.safe_load((ROOT / "workflow/config/config.yaml").read_text())
+
+
 def leaves(node: Any, path: tuple = ()):
     """(path, value) of every leaf; a list of numbers is a leaf and so is each number in it."""
     if isinstance(node, dict):
@@ -40,16 +45,24 @@ def leaves(node: Any, path: tuple = ()):
             yield (*path, i), x
 
 
+NON_FINITE = [float("nan"), float("inf"), -float("inf")]
+
+
 def mutations(value: Any) -> list[Any]:
     if isinstance(value, bool):
-        return [not value, "bogus"]
-    if isinstance(value, int | float):
-        return [-abs(value) if value else -1, 0, value * 1e6 if value else 1e6, "bogus"]
+        return [not value, "bogus", None]
+    if isinstance(value, int):  # an integer-valued float too: 2.0 is no count or index
+        return [-abs(value) if value else -1, 0, value * 10**6 if value else 10**6, "bogus",
+                float(value), *NON_FINITE, None, 1e30]  # fmt: skip
+    if isinstance(value, float):
+        return [-abs(value) if value else -1, 0, value * 1e6 if value else 1e6, "bogus",
+                *NON_FINITE, None, 1e30]  # fmt: skip
     if isinstance(value, str):
-        return ["bogus", 7]
+        return ["bogus", 7, None]
     if isinstance(value, list):
-        return [[], "bogus", list(reversed(value))] if len(value) > 1 else [[], "bogus"]
-    return ["bogus"]
+        changed = [[], "bogus", None]
+        return [*changed, list(reversed(value))] if len(value) > 1 else changed
+    return ["bogus", None]
 
 
 def mutated(config: dict[str, Any], path: tuple, value: Any) -> dict[str, Any]:
@@ -82,8 +95,12 @@ def outcomes():
     return list(sweep(smoke()))
 
 
-def test_every_mutated_leaf_is_refused_naming_its_key_or_accepted(outcomes):
-    assert len(outcomes) > 1000
+@pytest.mark.parametrize("which", ["smoke", "default"])
+def test_every_mutated_leaf_is_refused_naming_its_key_or_accepted(which, request):
+    """On both configs (validation only: the dry runs of the smoke config's accepted
+    mutations follow)."""
+    outcomes = request.getfixturevalue("outcomes") if which == "smoke" else list(sweep(default()))
+    assert len(outcomes) > 2000
     unnamed = [(".".join(map(str, p)), m, msg) for p, m, msg in outcomes
                if msg is not None and not names_key_or_parent(msg, p)]  # fmt: skip
     assert unnamed == []

@@ -87,6 +87,17 @@ def _bundle(tmp_path, basis):
          "frequencies must be positive and ascending"),
         ("shapes.csv", lambda t: t.iloc[:-1], "a node has no shape value for every mode"),
         ("springs.csv", lambda t: t.assign(lower=99999), "spring node(s) [99999]"),
+        ("shapes.csv", lambda t: t.assign(**{"uz [m/kg^0.5]": t["uz [m/kg^0.5]"].where(
+            t.index != 7, np.nan)}), "shapes.csv: column 'uz': row 8 holds nan, not a finite"),
+        ("modes.csv", lambda t: t.assign(**{"freq [Hz]": t["freq [Hz]"].where(
+            t.index != 2, np.inf)}), "modes.csv: column 'freq': row 3 holds inf"),
+        ("nodes.csv", lambda t: t.astype({"x [m]": object}).assign(**{"x [m]": ["x0"] + list(
+            t["x [m]"].iloc[1:])}), "nodes.csv: column 'x': row 1 holds 'x0', not a finite"),
+        ("modes.csv", lambda t: t.assign(mode=t["mode"].where(t.index != 4, 99)),
+         "modes must be numbered 1..66 once each (missing [5]"),
+        ("modes.csv", lambda t: t.iloc[:0], "modes.csv: no rows"),
+        ("nodes.csv", lambda t: t.assign(**{"x [m]": 1000 * t["x [m]"]}),
+         "the girder lines span 25000 (x 0 to 25000), but the length the train crosses is 25 m"),
     ],
 )  # fmt: skip
 def test_a_basis_the_run_cannot_use_is_refused_with_the_reason(
@@ -98,6 +109,36 @@ def test_a_basis_the_run_cannot_use_is_refused_with_the_reason(
     with pytest.raises(mf.BasisFileError, match=None) as e:
         mf.read(folder)
     assert says in str(e.value)
+
+
+@pytest.mark.parametrize(
+    "name, damage, says",
+    [
+        ("nodes.csv", b"\xff\xfe\x00x", "nodes.csv: not a UTF-8 CSV table"),
+        ("basis.yaml", b"output: {line: 0, x: [\n", "basis.yaml: not YAML"),
+        ("basis.yaml", b"- 1\n- 2\n", "basis.yaml: not a mapping"),
+    ],
+)
+def test_a_file_of_a_csv_basis_that_is_not_its_format_is_refused_naming_it(
+    tmp_path, bases, name, damage, says
+):
+    folder = _bundle(tmp_path, bases["A"])
+    (folder / name).write_bytes(damage)
+    with pytest.raises(mf.BasisFileError) as e:
+        mf.read(folder)
+    assert says in str(e.value)
+
+
+@pytest.mark.parametrize("cut", [0.5, 0.999])
+def test_a_truncated_uff_file_is_refused(tmp_path, bases, cut):
+    """Cut inside a mode's dataset (half of the file, or its last line missing): refused, not
+    read as a basis of fewer modes."""
+    path = tmp_path / "A.uff"
+    mf.write_uff(path, bases["A"])
+    lines = path.read_text().splitlines(keepends=True)
+    path.write_text("".join(lines[: int(cut * len(lines))]))
+    with pytest.raises(mf.BasisFileError, match=r"A\.uff: truncated: it ends inside a dataset"):
+        mf.read(path, {"line": 0, "x": 12.5}, 25.0)
 
 
 def test_a_uff_basis_in_millimetres_is_refused(tmp_path, bases):
@@ -200,7 +241,7 @@ def test_an_edited_imported_basis_reruns_its_modes(tmp_path, bases):
     table.to_csv(modes, index=False, float_format="%.17g")
     planned = snakemake_in(work, "-n", *args)
     assert "Modal extraction of model A_ext" in planned.stdout
-    assert "A_basis/modes.csv" in planned.stdout
+    assert "(changed: input A_basis/modes.csv)" in planned.stderr
 
 
 @pytest.mark.parametrize(

@@ -53,19 +53,27 @@ def work(built, tmp_path):
 
 def plan(workdir: Path, *args: str) -> dict[str, dict]:
     """Every job of TARGETS, by name (``rule[wildcard=value]``, from its manifest's path), with
-    its inputs, its outputs and whether Snakemake would run it (``--detailed-summary``)."""
+    its inputs, its outputs and whether Snakemake would run it (``--detailed-summary``). Rows
+    are grouped into jobs by the manifests' outputs (the summary's log column is empty
+    without Snakemake's records)."""
     run = snakemake_in(workdir, "--detailed-summary", *TARGETS, *SMOKE, *args)
     assert run.returncode == 0, run.stderr[-3000:]
+    job_of = {}  # output -> its job's manifest
+    for manifest in (workdir / "results/provenance").rglob("*.json"):
+        relative = str(manifest.relative_to(workdir))
+        job_of[relative] = relative
+        job_of |= dict.fromkeys(json.loads(manifest.read_text())["outputs"], relative)
     rows = [line.split("\t") for line in run.stdout.splitlines() if line.startswith("results/")]
-    by_log: dict[tuple[str, str], dict] = {}
+    by_manifest: dict[str, dict] = {}
     for output, _date, rule, log, inputs, _shell, _status, todo in rows:
-        job = by_log.setdefault((rule, log), {"outputs": set(), "run": False})
+        key = job_of.get(output) or (rule, log)  # a failed job's manifest is gone: its log
+        job = by_manifest.setdefault(key, {"outputs": set(), "run": False})
         job["outputs"].add(output)
         job["inputs"] = set(inputs.split(",")) if inputs != "-" else set()
         job["run"] |= todo != "no update"
         if output.startswith("results/provenance/"):
             job["name"] = name(rule, output)
-    return {job["name"]: job for job in by_log.values()}
+    return {job["name"]: job for job in by_manifest.values()}
 
 
 def name(rule: str, manifest: str) -> str:
@@ -260,7 +268,9 @@ def test_without_snakemakes_records_a_config_change_still_reruns(work, records):
     if records == "removed":
         shutil.rmtree(work / ".snakemake")
     else:
-        outputs = [str(p.relative_to(work)) for p in (work / "results").rglob("*") if p.is_file()]
+        manifests = list((work / "results/provenance").rglob("*.json"))
+        outputs = [str(m.relative_to(work)) for m in manifests]
+        outputs += [o for m in manifests for o in json.loads(m.read_text())["outputs"]]
         run = snakemake_in(work, "--cleanup-metadata", *outputs, *SMOKE)
         assert run.returncode == 0, run.stderr[-3000:]
     assert scheduled(plan(work)) == set()

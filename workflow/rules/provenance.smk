@@ -60,9 +60,10 @@ def requested_jobs(targets):
         if job in seen:
             return
         seen.add(job)
-        for _, maker, items in input_jobs(*job):
+        for path in map(str, workflow.get_rule(job[0]).expand_input(dict(job[1]))[0]):
+            maker = _job(path)  # the cache-only inputs too: their jobs' mtimes count
             if maker is not None:
-                visit((maker, items))
+                visit(maker)
         order.append(job)
 
     for job in start:
@@ -91,14 +92,18 @@ def check_results(targets):
         made_by = workflow.get_rule(rule_name)
         manifest_file = prov.manifest_path(rule_name, wildcards)
         outputs = [str(o) for o in made_by.expand_output(wildcards)[0]]
-        why = prov.stale_job(job_provenance(rule_name, items)["fingerprint"], manifest_file,
-                             [o for o in outputs if o != manifest_file], digests)
+        expected = job_provenance(rule_name, items)
+        why = prov.stale_job(
+            expected["fingerprint"], manifest_file, [o for o in outputs if o != manifest_file],
+            digests, {p: v["fingerprint"] for p, v in expected["inputs"].items()},
+            {k: _evaluate(v, wildcards) for k, v in PARAMS[rule_name].items()})
         if why is not None:
             stale |= {o: why for o in outputs}
             continue
         inputs = [t for t in map(_mtime_ns, map(str, made_by.expand_input(wildcards)[0])) if t]
         newest = max(inputs, default=None)
-        for path in outputs:
+        benchmark = made_by.expand_benchmark(wildcards)  # Snakemake counts it as an output
+        for path in [*outputs, *([str(benchmark)] if benchmark else [])]:
             mtime = _mtime_ns(path)
             if newest is not None and mtime is not None and mtime < newest:
                 os.utime(path, ns=(newest, newest))

@@ -8,6 +8,7 @@ per problem.
 from __future__ import annotations
 
 import functools
+import math
 from pathlib import Path
 from typing import Any
 
@@ -46,6 +47,14 @@ def _message(error: jsonschema.ValidationError, prefix: tuple[str, ...] = ()) ->
         return f"config key '{_key([*path, missing])}' is missing"
     if error.validator == "additionalProperties":
         return f"config key '{key}': {error.message}"
+    types = error.validator_value if error.validator == "type" else ()
+    types = [types] if isinstance(types, str) else types
+    value = error.instance
+    if "integer" in types and isinstance(value, float) and value.is_integer():
+        return f"config key '{key}': {value!r} is not an integer (write {int(value)})"
+    if {"integer", "number"} & set(types) and isinstance(value, float):
+        if not math.isfinite(value):
+            return f"config key '{key}': {value!r} is not a finite number{_range(error.schema)}"
     described = error.schema.get("description", "")
     hint = f" [{described}]" if described else ""
     return f"config key '{key}': {error.message}{_range(error.schema)}{hint}"
@@ -63,9 +72,29 @@ def load_schema(schema_path: Path | str = SCHEMA) -> dict[str, Any]:
     return schema
 
 
+def _is_integer(_checker: Any, value: Any) -> bool:
+    """An integer is an int: jsonschema's own check takes 2.0 (and True is an int to Python),
+    and a float count or index crashes the code that reads it (``range``, ``np.zeros``)."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _is_number(_checker: Any, value: Any) -> bool:
+    """A number is finite: NaN passes every range check (each comparison is false) and an
+    infinity makes no length, mass or time of a run."""
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+
+
+Validator = jsonschema.validators.extend(
+    jsonschema.Draft202012Validator,
+    type_checker=jsonschema.Draft202012Validator.TYPE_CHECKER.redefine_many(
+        {"integer": _is_integer, "number": _is_number}
+    ),
+)
+
+
 @functools.lru_cache(maxsize=4)
 def _validator(schema_path: str) -> jsonschema.Draft202012Validator:
-    return jsonschema.Draft202012Validator(load_schema(schema_path))
+    return Validator(load_schema(schema_path))
 
 
 def _errors(config: dict[str, Any], schema_path: Path | str) -> list[jsonschema.ValidationError]:

@@ -38,6 +38,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
+LENGTH_RTOL = 0.1  # the girder lines' extent against the length a train crosses: any
+# overhang beyond its bearings is well inside it; a file in mm is a factor 1000 off
 FORMAT = 2  # of the basis npz (``io.save_npz``'s ``format``) and of these files
 KINDS = ("girder", "rail")
 MASS_RTOL = {"csv": 1e-9, "uff": 2e-5}  # a declared modal mass this close to 1 kg is unit
@@ -156,7 +158,10 @@ def _read_table(folder: Path, name: str, required: bool = True) -> pd.DataFrame 
         if required:
             raise BasisFileError(f"{path}: missing (a CSV basis has {sorted(COLUMNS)})")
         return None
-    table = pd.read_csv(path)
+    try:
+        table = pd.read_csv(path)
+    except (UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
+        raise BasisFileError(f"{path}: not a UTF-8 CSV table ({e})") from None
     expected = COLUMNS[name] | OPTIONAL.get(name, {})
     renamed = {}
     for column in table.columns:
@@ -174,7 +179,30 @@ def _read_table(folder: Path, name: str, required: bool = True) -> pd.DataFrame 
     missing = [c for c in COLUMNS[name] if c not in table]
     if missing:
         raise BasisFileError(f"{path}: missing column(s) {missing}")
+    if table.empty:
+        raise BasisFileError(f"{path}: no rows")
+    for column in (c for c in expected if c in table and c not in TEXT_COLUMNS):
+        _check_numbers(table[column], f"{path}: column {column!r}", column not in COLUMNS[name])
     return table
+
+
+TEXT_COLUMNS = {"line", "kind"}  # every other column of the tables holds numbers
+
+
+def _check_numbers(values: pd.Series | np.ndarray, where: str, empty: bool = False) -> None:
+    """Refuse a word, an empty cell or a non-finite value among numbers, naming the row; with
+    ``empty`` an empty cell (NaN: a global mode's wavelength) is allowed."""
+    series = pd.Series(values).reset_index(drop=True)
+    numbers = pd.to_numeric(series, errors="coerce").astype(float).to_numpy()
+    ok = np.isfinite(numbers) | (empty & series.isna().to_numpy())
+    bad = np.flatnonzero(~ok)
+    if bad.size:
+        i = int(bad[0])
+        value = series.iloc[i]
+        shown = repr(value) if isinstance(value, str) else f"{float(numbers[i])}"
+        raise BasisFileError(
+            f"{where}: row {i + 1} holds {shown}, not a finite number ({bad.size} such value(s))"
+        )
 
 
 def read_csv(folder: Path | str, output: dict | None = None, length: float | None = None):
@@ -182,7 +210,14 @@ def read_csv(folder: Path | str, output: dict | None = None, length: float | Non
     basis.yaml's."""
     folder = Path(folder)
     info_path = folder / "basis.yaml"
-    info = yaml.safe_load(info_path.read_text()) if info_path.is_file() else {}
+    info = {}
+    if info_path.is_file():
+        try:
+            info = yaml.safe_load(info_path.read_text())
+        except (UnicodeDecodeError, yaml.YAMLError) as e:
+            raise BasisFileError(f"{info_path}: not YAML ({str(e).splitlines()[0]})") from None
+        if not isinstance(info, dict):
+            raise BasisFileError(f"{info_path}: not a mapping (format, output, length)")
     if info.get("format", FORMAT) != FORMAT:
         raise BasisFileError(f"{info_path}: format {info['format']}, this version reads {FORMAT}")
     modes = _read_table(folder, "modes.csv")
@@ -201,8 +236,12 @@ def read_uff(path: Path | str, output: dict | None = None, length: float | None 
     path = Path(path)
     if not path.is_file():
         raise BasisFileError(f"{path}: missing")
-    with contextlib.redirect_stdout(_io.StringIO()):  # pyuff's 2467 reader prints each group
-        sets = pyuff.UFF(str(path)).read_sets()
+    _check_complete(path)
+    try:
+        with contextlib.redirect_stdout(_io.StringIO()):  # pyuff's 2467 reader prints groups
+            sets = pyuff.UFF(str(path)).read_sets()
+    except Exception as e:  # pyuff raises what its parsers meet (ValueError, IndexError, ...)
+        raise BasisFileError(f"{path}: not a readable UFF file ({type(e).__name__}: {e})") from None
     sets = sets if isinstance(sets, list) else [sets]
     by = {t: [s for s in sets if s["type"] == t] for t in (164, 2411, 2467, 55)}
     for t, what in ((2411, "nodes"), (2467, "groups of line nodes"), (55, "mode shapes")):
@@ -240,6 +279,22 @@ def read_uff(path: Path | str, output: dict | None = None, length: float | None 
     return from_tables(modes, nodes, shapes, springs, output, length, str(path), "uff")
 
 
+def _check_complete(path: Path) -> None:
+    """Refuse a UFF file cut short: every dataset opens and closes with a line ``-1``, so a
+    file that ends inside one has an odd number of them, or text after the last."""
+    try:
+        lines = path.read_text().splitlines()
+    except UnicodeDecodeError as e:
+        raise BasisFileError(f"{path}: not an ASCII UFF file ({e})") from None
+    marks = [i for i, line in enumerate(lines) if line.strip() == "-1"]
+    last = max((i for i, line in enumerate(lines) if line.strip()), default=-1)
+    if not marks or len(marks) % 2 or marks[-1] != last:
+        raise BasisFileError(
+            f"{path}: truncated: it ends inside a dataset (line {last + 1}; every dataset "
+            f"closes with a line -1)"
+        )
+
+
 def from_tables(
     modes: pd.DataFrame,
     nodes: pd.DataFrame,
@@ -256,6 +311,19 @@ def from_tables(
     mass-normalised), frequencies not ascending or not positive, a spring node off the lines,
     an output point off its girder line."""
     modes = modes.sort_values("mode").reset_index(drop=True)
+    for column in ("mode", "freq", "modal_mass"):
+        _check_numbers(modes[column], f"{source}: modes, {column!r}")
+    for column in ("node", "x", "y", "z", "track"):
+        _check_numbers(nodes[column], f"{source}: nodes, {column!r}")
+    for column in ("uz", "ry"):
+        _check_numbers(shapes[column], f"{source}: shapes, {column!r}")
+    numbers = modes["mode"].to_numpy(float)
+    if not np.array_equal(numbers, np.arange(1, len(numbers) + 1)):
+        missing = sorted(set(range(1, len(numbers) + 1)) - set(numbers.astype(int)))
+        raise BasisFileError(
+            f"{source}: modes must be numbered 1..{len(numbers)} once each (missing "
+            f"{missing[:5]}, or a number twice)"
+        )
     freq, mass = modes["freq"].to_numpy(float), modes["modal_mass"].to_numpy(float)
     n = len(freq)
     if n == 0 or not np.all(freq > 0) or not np.all(np.diff(freq) >= 0):
@@ -306,6 +374,12 @@ def from_tables(
     out["nodes"] = np.array([xyz.loc[i, ["x", "y", "z"]].to_numpy(float) for i in index_of])
     out["y_lines"] = np.array(y)
     xg = out["x_girder"]
+    if length is not None and not abs((xg[-1] - xg[0]) - float(length)) <= LENGTH_RTOL * length:
+        raise BasisFileError(
+            f"{source}: the girder lines span {xg[-1] - xg[0]:.6g} (x {xg[0]:.6g} to "
+            f"{xg[-1]:.6g}), but the length the train crosses is {float(length):g} m: the file "
+            f"is not in metres, or length is not its structure's"
+        )
     output = output or {"line": 0, "x": 0.5 * (xg[0] + xg[-1])}
     if not (0 <= int(output["line"]) < len(y) and xg[0] <= float(output["x"]) <= xg[-1]):
         raise BasisFileError(f"{source}: output point {output} is off the girder lines")

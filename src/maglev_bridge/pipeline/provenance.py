@@ -315,16 +315,41 @@ class DigestCache:
         tmp.replace(self.path)
 
 
+def _changed_keys(old: Any, new: Any, path: str = "") -> list[str]:
+    """Dotted keys whose values differ between two canonical param trees."""
+    if isinstance(old, dict) and isinstance(new, dict):
+        keys = sorted(set(old) | set(new), key=str)
+        return [
+            k
+            for key in keys
+            for k in _changed_keys(old.get(key), new.get(key), f"{path}.{key}".lstrip("."))
+        ]
+    return [] if old == new else [path or "<params>"]
+
+
+def what_changed(record: Mapping[str, Any], inputs: Mapping[str, str], params: Any) -> str:
+    """Which inputs (path -> fingerprint) and params of a job differ from its manifest's."""
+    made = record.get("inputs", {})
+    files = sorted(p for p in set(made) | set(inputs) if made.get(p) != inputs.get(p))
+    keys = _changed_keys(record.get("params"), canonical(params))
+    parts = [f"input {', '.join(files[:3])}{' ...' if len(files) > 3 else ''}"] if files else []
+    parts += [f"params {', '.join(keys[:3])}{' ...' if len(keys) > 3 else ''}"] if keys else []
+    return " and ".join(parts) or "the rule"
+
+
 def stale_job(
     expected: str,
     manifest: str,
     outputs: Iterable[str],
     digests: DigestCache,
+    inputs: Mapping[str, str] | None = None,
+    params: Any = None,
 ) -> str | None:
     """Why the existing outputs of a job are not what this config and code make: no manifest
     (an interrupted job, or one from before manifests), a manifest of another fingerprint, or
     an output whose size or bytes are not the ones the job wrote. None when every output that
-    exists is current (missing ones Snakemake rebuilds by itself)."""
+    exists is current (missing ones Snakemake rebuilds by itself). With the job's expected
+    ``inputs`` (path -> fingerprint) and ``params``, a new fingerprint says what changed."""
     present = [o for o in outputs if Path(digests.root, o).is_file()]
     if not present:
         return None
@@ -334,9 +359,10 @@ def stale_job(
         return f"{e}: its job did not finish, or ran before this check"
     rule = record["rule"]
     if record["fingerprint"] != expected:
+        changed = "" if inputs is None else f" (changed: {what_changed(record, inputs, params)})"
         return (
             f"made by a job of rule `{rule}` with fingerprint {record['fingerprint'][:12]}, "
-            f"this config and code give {expected[:12]}"
+            f"this config and code give {expected[:12]}{changed}"
         )
     for path in present:
         written = record["outputs"].get(path)
