@@ -76,6 +76,59 @@ def test_bad_input_is_refused_in_one_line_naming_it(args, says, capsys, monkeypa
     assert says in err
 
 
+BAD_FILES = {  # name -> bytes: files a user may hand the commands by mistake
+    "cut.npz": (ROOT / "workflow/config/config.yaml").read_bytes()[:100],
+    "bad.json": b'{"case": ',
+    "bad.csv": b"\xff\xfe,1\n",
+    "plain.csv": b"a,b\n1,2\n",
+    "bad.yaml": b"train: {l_s: [\n",
+}
+
+
+@pytest.mark.parametrize(
+    "args, says",
+    [
+        (["show", "cut.npz"], "cut.npz: truncated or not a valid npz file"),
+        (["show", "bad.json"], "file 'bad.json' is not JSON"),
+        (["show", "bad.csv"], "file 'bad.csv' is not a CSV table"),
+        (["compare", "--file", "bad.csv"], "file 'bad.csv' is not a CSV table"),
+        (["compare", "--file", "plain.csv"], "plain.csv: not a comparison table"),
+        (["export", "cut.npz"], "cut.npz: truncated or not a valid npz file"),
+        (["export-basis", "cut.npz"], "cut.npz: truncated or not a valid npz file"),
+        (["list", "--config", "bad.yaml"], "config file 'bad.yaml' is not YAML"),
+        (["list", "--set", "train.l_s=[0.8,"], "--set train.l_s: '[0.8,' is not a YAML value"),
+    ],
+)
+def test_a_damaged_file_or_value_is_refused_in_one_line_naming_it(
+    args, says, tmp_path, capsys, monkeypatch
+):
+    from maglev_bridge.pipeline.cli import main
+
+    for name, data in BAD_FILES.items():
+        (tmp_path / name).write_bytes(data)
+    monkeypatch.chdir(tmp_path)
+    status = main(list(args))
+    err = capsys.readouterr().err
+    assert status == 2, err
+    assert says in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_the_command_runs_the_code_of_the_project_it_is_run_in(tmp_path):
+    """A copy of the project used with this checkout's venv: run inside the copy, the command
+    runs the copy's package (it re-executes itself with the copy's src/ first), not the
+    installed one."""
+    import shutil
+
+    copy = tmp_path / "copy"
+    shutil.copytree(ROOT / "src", copy / "src", ignore=shutil.ignore_patterns("*.egg-info"))
+    shutil.copy(ROOT / "Snakefile", copy / "Snakefile")
+    cli_py = copy / "src/maglev_bridge/pipeline/cli.py"
+    text = cli_py.read_text()
+    cli_py.write_text(text.replace('"""The command line', '"""COPY: the command line', 1))
+    assert "COPY" in cli("--help", cwd=copy).stdout
+    assert "COPY" not in cli("--help", cwd=ROOT).stdout
+
+
 def test_list_names_every_case_study_and_figure(config):
     from maglev_bridge.pipeline.cases import expand
     from maglev_bridge.report.registry import FIGURES

@@ -32,10 +32,17 @@ def _yaml(path: Path | str) -> dict[str, Any]:
     p = Path(path)
     if not p.is_file():
         raise UsageError(f"config file {str(p)!r} does not exist")
-    loaded = yaml.safe_load(p.read_text()) or {}
+    try:
+        loaded = yaml.safe_load(p.read_text()) or {}
+    except (UnicodeDecodeError, yaml.YAMLError) as e:
+        raise UsageError(f"config file {str(p)!r} is not YAML ({_first_line(e)})") from None
     if not isinstance(loaded, dict):
         raise UsageError(f"config file {str(p)!r} is not a mapping of sections")
     return loaded
+
+
+def _first_line(error: Exception) -> str:
+    return (str(error).strip().splitlines() or [type(error).__name__])[0]
 
 
 def set_value(config: dict[str, Any], assignment: str) -> dict[str, Any]:
@@ -59,7 +66,11 @@ def set_value(config: dict[str, Any], assignment: str) -> dict[str, Any]:
         node = node[part]
     if not isinstance(node, dict):
         raise UsageError(f"--set {key}: {'.'.join(path)} is not a section")
-    override: dict[str, Any] = {leaf: yaml.safe_load(text)}
+    try:
+        value = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise UsageError(f"--set {key}: {text!r} is not a YAML value ({_first_line(e)})") from None
+    override: dict[str, Any] = {leaf: value}
     for part in reversed(path):
         override = {part: override}
     return merge(config, override)
@@ -192,7 +203,10 @@ def cmd_show(args: argparse.Namespace) -> int:
     if path.suffix == ".npz":
         print(_describe_npz(path))
     elif path.suffix == ".json":
-        data = json.loads(path.read_text())
+        try:
+            data = json.loads(path.read_text())
+        except (UnicodeDecodeError, ValueError) as e:
+            raise UsageError(f"file {args.file!r} is not JSON ({_first_line(e)})") from None
         if isinstance(data, dict) and "case" in data:
             print(metrics_table(data))
         else:
@@ -200,11 +214,22 @@ def cmd_show(args: argparse.Namespace) -> int:
     elif path.suffix == ".csv":
         import pandas as pd
 
+        table = _read_table(path)
         with pd.option_context("display.width", 160, "display.max_rows", 200):
-            print(pd.read_csv(path).to_string(index=False))
+            print(table.to_string(index=False))
     else:
         raise UsageError(f"file {args.file!r}: show reads .npz, .json and .csv files")
     return 0
+
+
+def _read_table(path: Path):
+    """A CSV file, or a refusal naming it."""
+    import pandas as pd
+
+    try:
+        return pd.read_csv(path)
+    except (UnicodeDecodeError, pd.errors.ParserError, pd.errors.EmptyDataError) as e:
+        raise UsageError(f"file {str(path)!r} is not a CSV table ({_first_line(e)})") from None
 
 
 COMPARISON = Path("results") / "paper" / "comparison.csv"
@@ -219,14 +244,15 @@ def _cell(value: Any) -> str:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
-    import pandas as pd
 
     path = Path(args.file)
     if not path.is_file():
         raise UsageError(
             f"{path} does not exist: make it with `maglev-bridge reproduce {COMPARISON}`"
         )
-    table = pd.read_csv(path)
+    table = _read_table(path)
+    if not {"id", "paper", "reproduced", "status"} <= set(table):
+        raise UsageError(f"{path}: not a comparison table (no id, paper, reproduced, status)")
     wanted = ["id", "unit", "paper", "reproduced", "status", "identified", "status_identified"]
     shown = table[[c for c in wanted if c in table]].fillna("").map(_cell)
     print(shown.to_string(index=False))
@@ -402,6 +428,16 @@ def own_code(argv: list[str]) -> None:
     os.execve(sys.executable, [sys.executable, "-m", "maglev_bridge", *argv], env)
 
 
+def _refusals() -> tuple[type[Exception], ...]:
+    """What bad input raises (imported when one is raised: a command imports what it uses)."""
+    from .config import ConfigError
+    from .io import InputFileError
+    from .modal_files import BasisFileError
+    from .provenance import ProvenanceError
+
+    return UsageError, ConfigError, InputFileError, BasisFileError, ProvenanceError
+
+
 def main(argv: list[str] | None = None) -> int:
     if argv is None:  # a command, not a call in process
         from .provenance import ProvenanceError
@@ -412,19 +448,12 @@ def main(argv: list[str] | None = None) -> int:
             print(f"maglev-bridge: {e}", file=sys.stderr)
             return 2
     args = parser().parse_args(argv)
-    from .config import ConfigError
-
     try:
         return args.func(args)
-    except (UsageError, ConfigError) as e:
-        print(f"maglev-bridge {args.command}: {e}", file=sys.stderr)
-        return 2
-    except ValueError as e:  # a modal basis file the run cannot use
-        from .modal_files import BasisFileError
-
-        if not isinstance(e, BasisFileError):
+    except (ValueError, OSError) as e:  # the refusals of bad input are of these kinds
+        if not isinstance(e, _refusals()):
             raise
-        print(f"maglev-bridge {args.command}: {e}", file=sys.stderr)
+        print(f"maglev-bridge {args.command}: {e}", file=sys.stderr)  # one line, naming it
         return 2
     except BrokenPipeError:  # the reader (``| head``) has what it wanted
         sys.stderr.close()
