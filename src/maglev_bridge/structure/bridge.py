@@ -32,6 +32,7 @@ exactly: the restraint removes the lateral and axial modes and changes no vertic
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 from typing import Any
 
@@ -144,10 +145,13 @@ def diaphragm_section(bridge: dict[str, Any]) -> Section:
     return solid_section(bridge["E"], bridge["nu"], A, Iy, Iz, J, rho * A, rho)
 
 
+RAILS_PER_TRACK = 2  # the left and right F-rails, merged into one line per track
+
+
 def rail_section(track: dict[str, Any]) -> Section:
     """One merged F-rail line per track: two rails' section, the whole track-panel mass;
     ``rail_timoshenko`` as ``girder.timoshenko`` (``timoshenko_share``)."""
-    A, Iy = 2 * track["A_rail_each"], 2 * track["I_rail_each"]
+    A, Iy = RAILS_PER_TRACK * track["A_rail_each"], RAILS_PER_TRACK * track["I_rail_each"]
     E, nu, rho = track["E_steel"], track["nu_steel"], track["density_steel"]
     section = solid_section(E, nu, A, Iy, Iy, Iy, track["m_track"], rho)
     return timoshenko_share(section, track["rail_timoshenko"])
@@ -296,6 +300,14 @@ def rail_problems(structure: dict[str, Any], track: dict[str, Any]) -> list[tupl
                 )
             )
             continue
+        if d >= 2 * s:
+            out.append(
+                (
+                    "track.bed_end_distance",
+                    f"leaves {d:g} m of the {L} m span at x = {x0:g} m without F-rail at its "
+                    f"start, two rail-bed spacings ({2 * s:g} m) or more",
+                )
+            )
         bare = x0 + L - last
         if bare < -1e-9:
             out.append(
@@ -323,7 +335,35 @@ def rail_problems(structure: dict[str, Any], track: dict[str, Any]) -> list[tupl
         )
     if not _on_grid(s, rdx):
         out.append(("track.rail_dx", f"{rdx} m does not divide the bed spacing {s} m"))
+    need = approach_decay_length(track)
+    if track.get("rail_ends", "free") == "continuous" and track["approach_length"] < need:
+        out.append(
+            (
+                "track.approach_length",
+                f"{track['approach_length']:g} m with rail_ends continuous: the rail on its beds "
+                f"needs at least {need:.2f} m beyond the end bed to act as continuous (its "
+                f"end's influence decays to {APPROACH_DECAY:g} over ln(1/{APPROACH_DECAY:g})/beta,"
+                f" beta = (k/(4 EI))^(1/4) = {rail_on_bed_beta(track):.3f} 1/m)",
+            )
+        )
     return out
+
+
+APPROACH_DECAY = 0.01  # an approach is continuous when the rail end's influence is down to 1 %
+
+
+def rail_on_bed_beta(track: dict[str, Any]) -> float:
+    """beta = (k / (4 EI))^(1/4) [1/m] of the F-rail (both rails' EI) on its beds smeared to
+    an elastic foundation, k = k_support / support_spacing [N/m^2] (Hetenyi 1946: a beam on an
+    elastic foundation; the deflection near a free end decays as exp(-beta x))."""
+    k = track["k_support"] / track["support_spacing"]
+    return (k / (4 * track["E_steel"] * RAILS_PER_TRACK * track["I_rail_each"])) ** 0.25
+
+
+def approach_decay_length(track: dict[str, Any]) -> float:
+    """The approach a continuous rail needs [m]: ln(1 / APPROACH_DECAY) / beta, where the free
+    end's exp(-beta x) influence has fallen to APPROACH_DECAY (3.1 m for the default track)."""
+    return math.log(1 / APPROACH_DECAY) / rail_on_bed_beta(track)
 
 
 def _rail_x(structure: dict[str, Any], track: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
