@@ -499,3 +499,55 @@ def test_result_files_fail_with_path_and_rule(tmp_path, monkeypatch):
     assert prov.producers({"inputs": {"x": {"manifest": prov.manifest_path("compare", {})}}}) == {
         "x": "compare"
     }
+
+
+MODAL_PEAK = """
+import json, resource, sys
+from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline.cases import expand, merge, modal_sections
+from maglev_bridge.pipeline.modal import modal_stage
+c = merge(cfg.load(sys.argv[1]), json.loads(sys.argv[2]))
+variants, _ = expand(c)
+modal = {k: c["modal"][k] for k in ("f_max", "local_energy_share")}
+modal_stage(modal_sections(c, variants, sys.argv[3]), modal, sys.argv[3], sys.argv[4], sys.argv[5])
+print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+"""
+
+
+@pytest.mark.parametrize(
+    "model, override",
+    [
+        ("A", {}),
+        ("B", {"structures": {"twin_box_25": {"girder_dx": 0.05}}}),
+        ("A", {"structures": {"twin_box_25": {"girder_dx": 0.05}}, "track": {"rail_dx": 0.05}}),
+    ],
+)
+def test_a_modal_job_declares_the_memory_it_peaks_at(tmp_path, config, model, override):
+    """The modal stage in a process of its own (peak RSS, ``getrusage``) stays below what its
+    job declares (``guards.modal_memory_mb``), and the declaration is not twice the peak
+    (the 1.7 GB job of a 0.01 m mesh declared 1 GB before)."""
+    run = subprocess.run(
+        [sys.executable, "-c", MODAL_PEAK, str(ROOT / "workflow/config/config.yaml"),
+         json.dumps(override), model, str(tmp_path / "b.npz"), str(tmp_path / "m.csv")],
+        capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert run.returncode == 0, run.stderr[-2000:]
+    peak = float(run.stdout.split()[-1])
+    c = merge(config, override)
+    entry = c["models"][model]
+    track = c["track"] if entry["track"] == "f_rail" else None
+    declared = guards.modal_memory_mb(c["structures"][entry["structure"]], track)
+    assert peak < declared < 2 * peak
+
+
+def test_a_mesh_the_machine_cannot_extract_is_refused_naming_its_key(base, monkeypatch):
+    """A 0.02 m girder mesh on a 1 GB machine: model B's extraction (1.3 GB declared) is
+    refused before any job, naming the girder mesh key; model A's (the F-rail's nodes size
+    its matrices) is not."""
+    monkeypatch.setattr(guards, "machine_memory_mb", lambda: 1000)
+    fine = merge(base, {"structures": {"twin_box_25": {"girder_dx": 0.02}}})
+    with pytest.raises(cfg.ConfigError) as err:
+        cfg.validate(fine)
+    lines = [line for line in str(err.value).splitlines() if "modal extraction" in line]
+    assert lines and all("'structures.twin_box_25.girder_dx' (model B" in x for x in lines)
+    assert "above this machine's 1.0 GB" in lines[0]

@@ -25,11 +25,12 @@ if os.environ.get("PYTHONPATH", "").split(os.pathsep)[0] != _SRC_DIR:
 from maglev_bridge.interaction.timestep import job_memory_mb
 from maglev_bridge.pipeline.cases import case_sections as _case_sections, expand as expand_studies
 from maglev_bridge.pipeline.cases import identified_name, modal_sections, structure_length
+from maglev_bridge.pipeline.cases import variant_model
 from maglev_bridge.pipeline.cases import variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.cases import composite_rows
 from maglev_bridge.pipeline.config import validate as validate_config
-from maglev_bridge.pipeline.guards import run_size
+from maglev_bridge.pipeline.guards import modal_memory_mb, run_size
 from maglev_bridge.structure.residual import run_modal
 from maglev_bridge.catalogue import PAPER, STUDIES
 from maglev_bridge.pipeline import provenance as prov
@@ -251,6 +252,14 @@ def simulate_mem_mb(wildcards):
     sections = _case_sections(config, VARIANTS, case)
     length = structure_length(config, VARIANTS, case["model"])
     return job_memory_mb(run_size(case, sections, basis_modes(case["model"]), length))
+
+
+def modal_mem_mb(wildcards):
+    """Memory of a modal job from its mesh (guards.modal_memory_mb); an imported basis 1 GB."""
+    built = variant_model(config, VARIANTS, wildcards.model)
+    if "structure" not in built:
+        return 1000
+    return modal_memory_mb(built["structure"], built.get("track"))
 
 
 def case_modal(wildcards):

@@ -15,7 +15,7 @@ rule modal:
         **job_params("modal", sections=model_sections,
                      modal={k: config["modal"][k] for k in ("f_max", "local_energy_share")}),
     resources:
-        mem_mb=1000,
+        mem_mb=modal_mem_mb,
         runtime=5,
     log:
         "results/logs/modal/{model}.log",

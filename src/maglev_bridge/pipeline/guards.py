@@ -8,6 +8,7 @@ config key a user edits.
 from __future__ import annotations
 
 import json
+import os
 from typing import Any
 
 from ..analysis.compare import MEASURES
@@ -15,7 +16,7 @@ from ..analysis.identification import set_key
 from ..errors import ParameterError
 from ..interaction import timestep
 from ..interaction.stability import coupled_poles
-from ..structure.bridge import geometry_problems
+from ..structure.bridge import geometry_problems, line_nodes
 from ..vehicle.control import build_controller
 from ..vehicle.train import build_train
 from .cases import case_sections, structure_length, variant_model, variant_sections
@@ -38,6 +39,7 @@ def problems(
         return list(dict.fromkeys(first))
     return (
         first
+        + _modal_memory_messages(config, variants)
         + _run_size_messages(config, variants, cases)
         + _imported_messages(config, variants, cases)
     )
@@ -207,6 +209,54 @@ def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
                 f"config key 'models.{variants[name]['base']}.track': a model without the "
                 f"F-rail on "
                 f"{where} (girders in sequence) would load the joint gaps; use track: f_rail"
+            )
+    return list(dict.fromkeys(out))
+
+
+MODAL_BASE_MB = 300  # a modal job's memory beside its basis (measured 207-221 MB, 0.2 m mesh)
+MODAL_PER_BASIS = 5  # peak RSS per byte of the residual-flexibility matrices (measured 4.4-5.3:
+# the sparse solves' copies and the npz write; model B 0.01-0.05 m, model A 0.05 m meshes)
+
+
+def flexibility_mb(structure: dict[str, Any], track: dict[str, Any] | None) -> float:
+    """Size [MB] of a basis' residual-flexibility matrices: three of the loaded line,
+    (2 n)^2 doubles (flex_loaded, flex2_loaded and flex_rail or flex_girder's square), and one
+    of the girder line against it, (2 n_g)(2 n) (``structure.residual``)."""
+    n, n_g = line_nodes(structure, track)
+    return (3 * (2 * n) ** 2 + (2 * n_g) * (2 * n)) * 8 / 1e6
+
+
+def modal_memory_mb(structure: dict[str, Any], track: dict[str, Any] | None) -> int:
+    """Memory [MB] a ``modal`` job declares: its residual-flexibility matrices
+    (``flexibility_mb``) times the measured peak-to-matrices ratio, plus its base.
+    Peak RSS measured on 2026-12-24 (one process, this stage): model B at girder_dx 0.2 /
+    0.05 / 0.02 / 0.01 m 207 / 323 / 850 / 2694 MB, model A at 0.2 m 221 MB and at 0.05 m
+    with rail_dx 0.05 m 385 MB; tests/physics/test_guards.py measures it again."""
+    return int(MODAL_BASE_MB + MODAL_PER_BASIS * flexibility_mb(structure, track))
+
+
+def machine_memory_mb() -> int:
+    """Physical memory of this machine [MB]."""
+    return int(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 1e6)
+
+
+def _modal_memory_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
+    """A variant whose modal extraction would need more memory than the machine has is
+    refused before any job, naming the mesh key that sizes it."""
+    out, have = [], machine_memory_mb()
+    for name in variants:
+        built = variant_model(config, variants, name)
+        if "structure" not in built:
+            continue
+        need = modal_memory_mb(built["structure"], built.get("track"))
+        if need > have:
+            structure = built["model"]["structure"]
+            key = "track.rail_dx" if built.get("track") else f"structures.{structure}.girder_dx"
+            flex = flexibility_mb(built["structure"], built.get("track"))
+            out.append(
+                f"config key '{key}' (model {name}): the modal extraction would need about "
+                f"{need / 1e3:.1f} GB (residual flexibility matrices of {flex / 1e3:.2f} GB), "
+                f"above this machine's {have / 1e3:.1f} GB: use a coarser mesh"
             )
     return list(dict.fromkeys(out))
 

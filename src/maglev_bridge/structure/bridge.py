@@ -385,6 +385,14 @@ def _rail_x(structure: dict[str, Any], track: dict[str, Any]) -> tuple[np.ndarra
     return np.concatenate(rail), np.concatenate(beds)
 
 
+def line_nodes(structure: dict[str, Any], track: dict[str, Any] | None) -> tuple[int, int]:
+    """(nodes of the line the magnets load: the F-rail of track 0, or girder line 0 without
+    it; nodes of girder line 0), counted from the entries as the mesh places them: what sizes
+    the residual flexibility matrices (``structure.residual``: 2 rows per node, uz and ry)."""
+    girder = sum(round(L / structure["girder_dx"]) + 1 for L in structure["spans"])
+    return (len(_rail_x(structure, track)[0]) if track is not None else girder), girder
+
+
 def supports(structure: dict[str, Any], torsion_restrained: bool) -> list[Support]:
     """Bearings of every girder line on every span at ``bearings_x`` (default: both ends): uy
     and uz held, rx with torsional bearings, ux at the first of each span (its fixed bearing)."""
