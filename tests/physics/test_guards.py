@@ -354,7 +354,7 @@ def test_one_km_h_is_refused_with_the_size_it_needs(config, bases):
 
 
 SLOW_RUN = """
-import resource, sys, yaml
+import sys, yaml
 from maglev_bridge.pipeline import cases as studies
 from maglev_bridge.pipeline import config as cfg
 from maglev_bridge.pipeline.simulate import simulate_stage
@@ -363,7 +363,8 @@ variants, _ = studies.expand(c)
 case = {"model": "B", "speed_kmh": 20.0}
 sections = studies.case_sections(c, variants, case)
 simulate_stage("B_20", case, sys.argv[2], sections, sys.argv[3])
-print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1e3)
+status = open("/proc/self/status").read()  # VmHWM [kB]: this process' own peak
+print(int(status.split("VmHWM:")[1].split()[0]) / 1e3)
 """
 
 
@@ -502,7 +503,7 @@ def test_result_files_fail_with_path_and_rule(tmp_path, monkeypatch):
 
 
 MODAL_PEAK = """
-import json, resource, sys
+import json, sys
 from maglev_bridge.pipeline import config as cfg
 from maglev_bridge.pipeline.cases import expand, merge, modal_sections
 from maglev_bridge.pipeline.modal import modal_stage
@@ -510,7 +511,8 @@ c = merge(cfg.load(sys.argv[1]), json.loads(sys.argv[2]))
 variants, _ = expand(c)
 modal = {k: c["modal"][k] for k in ("f_max", "local_energy_share")}
 modal_stage(modal_sections(c, variants, sys.argv[3]), modal, sys.argv[3], sys.argv[4], sys.argv[5])
-print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+status = open("/proc/self/status").read()  # VmHWM: this process' peak (ru_maxrss keeps the
+print(int(status.split("VmHWM:")[1].split()[0]) / 1024)  # parent's, through fork and exec)
 """
 
 
@@ -523,7 +525,7 @@ print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
     ],
 )
 def test_a_modal_job_declares_the_memory_it_peaks_at(tmp_path, config, model, override):
-    """The modal stage in a process of its own (peak RSS, ``getrusage``) stays below what its
+    """The modal stage in a process of its own (peak RSS, VmHWM) stays below what its
     job declares (``guards.modal_memory_mb``), and the declaration is not twice the peak
     (the 1.7 GB job of a 0.01 m mesh declared 1 GB before)."""
     run = subprocess.run(
@@ -537,7 +539,7 @@ def test_a_modal_job_declares_the_memory_it_peaks_at(tmp_path, config, model, ov
     entry = c["models"][model]
     track = c["track"] if entry["track"] == "f_rail" else None
     declared = guards.modal_memory_mb(c["structures"][entry["structure"]], track)
-    assert peak < declared < 2 * peak
+    assert peak < declared < 2 * peak, (peak, declared)
 
 
 def test_a_mesh_the_machine_cannot_extract_is_refused_naming_its_key(base, monkeypatch):
