@@ -52,6 +52,15 @@ def test_iteration_limit_stops_the_run_naming_the_case(bases, sections):
         run_case(bases["A"], {"model": "A", "speed_kmh": 100.0}, one, "A_test")
 
 
+def test_a_gap_gain_too_stiff_for_the_magnet_law_names_the_controller_keys(bases, sections):
+    """kp = 1e6 A/m passes the parse (its rigid-guideway poles are stable and resolved by dt)
+    and fails where the first module meets the structure: the message names the gains."""
+    stiff = copy.deepcopy(sections)
+    stiff["controller"]["kp"] = 1.0e6
+    with pytest.raises(SimulationError, match=r"controller\.kp = 1e\+06 A/m \(kp c0 / i0 = "):
+        run_case(bases["B"], {"model": "B", "speed_kmh": 100.0}, stiff, "B_stiff")
+
+
 def test_gap_leaving_its_limits_stops_the_run(bases, sections):
     narrow = with_simulation(sections, gap_limits=[0.00799, 0.00801])
     with pytest.raises(SimulationError, match=r"case B_test: gap left \[8.0, 8.0\] mm"):

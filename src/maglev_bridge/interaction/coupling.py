@@ -124,12 +124,16 @@ def empty_history(t: np.ndarray, nose: np.ndarray, n_q: int, train: Train, ctrl:
     return h
 
 
-def _failure(status: int, name: str, t: float, err: float, state: State, sim) -> str:
-    """The message of a run the kernel stopped."""
+def _failure(status: int, name: str, t: float, err: float, state: State, sim, ctrl) -> str:
+    """The message of a run the kernel stopped, naming the keys a user changes."""
     if status == NO_CONVERGENCE:
         return (
             f"case {name}: force iteration did not converge in {sim['max_iterations']} "
-            f"iterations at t = {t:.4f} s (max |df| = {err:.3g} N)"
+            f"iterations at t = {t:.4f} s (max |df| = {err:.3g} N): the magnet law (force ~ "
+            f"(i / c)^2) left its operating point; with controller.kp = {ctrl.kp:g} A/m "
+            f"(kp c0 / i0 = {ctrl.kp * ctrl.c0 / ctrl.i0:.3g}), kv = {ctrl.kv:g} A s/m and ka = "
+            f"{ctrl.ka:g} A s^2/m the current follows a gap step that hard: lower the gains, "
+            f"or simulation.dt, or raise simulation.max_iterations"
         )
     g, (lo, hi) = state.gap, sim["gap_limits"]
     return (
@@ -210,7 +214,7 @@ def simulate(
             n1 = min(n0 + chunk, n_steps + 1)
             status, n, err = advance(n0, n1, chunk_tables(n0, n1), model, state, h)
             if status != OK:
-                raise SimulationError(_failure(status, name, t_all[n], err, state, sim))
+                raise SimulationError(_failure(status, name, t_all[n], err, state, sim, ctrl))
             bar.update(n1 - n0)
             done = (n1 - 1) / n_steps
             if done >= next_report - 1e-12:  # a plain line per 10 % (logs have no bar)
