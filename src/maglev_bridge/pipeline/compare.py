@@ -25,9 +25,8 @@ def compare_stage(
     with ``identified`` ({"local": json, "cases": {key: json}}), on the identified set
     (columns ``identified``, ``rel_error_identified``, ``status_identified``). The 5-95 % bands
     over the unknowns are the UQ's own file (results/uq/bands.csv), not columns here."""
-    import yaml
 
-    facts = yaml.safe_load(Path(reported).read_text())
+    facts = io.reported_groups(reported)
     modal_facts = io.load_json(modal_json)
 
     def results(local: str | Path, cases: dict[str, str | Path]) -> dict[str, Any]:

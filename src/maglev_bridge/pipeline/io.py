@@ -158,9 +158,65 @@ def save_figure(fig: Any, paths: list[Path | str]) -> None:
     plt.close(fig)
 
 
-def reported_rows(path: Path | str) -> dict[str, dict[str, Any]]:
-    """id -> row of paper/reported.yaml (the paper's values and tolerances)."""
+ROW_KEYS = {"id": True, "quantity": True, "where": True, "tolerance": True, "value": False,
+            "unit": False}  # key -> required  # fmt: skip
+TOLERANCES = ("rel", "abs", "order", "band", "present")
+
+
+class ReportedValuesError(ValueError):
+    """paper/reported.yaml does not hold rows of the paper's values as this project reads them."""
+
+
+def _nulls(value: Any, where: str) -> list[str]:
+    if value is None:
+        return [where]
+    if isinstance(value, dict):
+        return [n for k, v in value.items() for n in _nulls(v, f"{where}.{k}")]
+    if isinstance(value, list):
+        return [n for i, v in enumerate(value) for n in _nulls(v, f"{where}[{i}]")]
+    return []
+
+
+def reported_groups(path: Path | str) -> dict[str, list[dict[str, Any]]]:
+    """group -> rows of paper/reported.yaml, validated: every row a mapping of the known keys
+    (``ROW_KEYS``; an unquoted comma in a flow mapping makes a stray key with a null value),
+    no null anywhere, exactly one tolerance kind of ``TOLERANCES``, ids unique. A problem is
+    refused naming the file, the row and the key."""
     import yaml
 
-    groups = yaml.safe_load(Path(path).read_text())
-    return {row["id"]: row for group in groups.values() for row in group}
+    try:
+        groups = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as e:
+        raise ReportedValuesError(f"{path}: unreadable ({str(e).splitlines()[0]})") from None
+    if not isinstance(groups, dict) or not all(isinstance(g, list) for g in groups.values()):
+        raise ReportedValuesError(f"{path}: expected groups, each a list of rows")
+    problems, seen = [], set()
+    for name, rows in groups.items():
+        for i, row in enumerate(rows):
+            if not isinstance(row, dict):
+                problems.append(f"{name}[{i}]: not a mapping")
+                continue
+            label = f"{name}[{i}] ({row.get('id', 'no id')})"
+            unknown = sorted(set(row) - set(ROW_KEYS), key=str)
+            missing = [k for k, required in ROW_KEYS.items() if required and k not in row]
+            problems += [f"{label}: unknown key {k!r} (a comma in an unquoted text?)"
+                         for k in unknown]  # fmt: skip
+            problems += [f"{label}: missing key {k!r}" for k in missing]
+            problems += [f"{label}: {where} is null" for where in _nulls(row, "row")]
+            tolerance = row.get("tolerance")
+            if isinstance(tolerance, dict) and (
+                len(tolerance) != 1 or next(iter(tolerance)) not in TOLERANCES
+            ):
+                problems.append(f"{label}: tolerance {tolerance} is not one of {TOLERANCES}")
+            if row.get("id") in seen:
+                problems.append(f"{label}: id {row['id']!r} twice")
+            seen.add(row.get("id"))
+    if problems:
+        raise ReportedValuesError(f"{path}: " + "; ".join(problems))
+    return groups
+
+
+def reported_rows(path: Path | str) -> dict[str, dict[str, Any]]:
+    """id -> row of paper/reported.yaml (the paper's values and tolerances), validated
+    (``reported_groups``)."""
+    return {row["id"]: row for group in reported_groups(path).values() for row in group}
