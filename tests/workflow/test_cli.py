@@ -190,9 +190,13 @@ def test_export_is_read_back_with_units_and_point_names(tmp_path, fmt):
     if fmt == "csv":
         table = pd.read_csv(out)
         assert np.allclose(table["t [s]"], run["t"], rtol=1e-9, atol=0)
+        ways = {"force": ", up+", "body_acc": ", up+", "frame_acc": ", up+", "gap": "",
+                "current": ""}  # fmt: skip
         for c in expected:
-            got = table[f"{c.name} [{c.unit}]"].to_numpy()
+            way = ways.get(c.name.split()[0], ", down+")  # the structure's channels
+            got = table[f"{c.name} [{c.unit}{way}]"].to_numpy()
             assert np.allclose(got, c.data, rtol=1e-8, atol=0), c.name
+        assert "bridge_acc [m/s^2, down+]" in table and "body_acc M01 [m/s^2, up+]" in table
         return
     sets = pyuff.UFF(str(out)).read_sets()
     assert [s["id1"].strip() for s in sets] == [c.name for c in expected]
@@ -200,6 +204,8 @@ def test_export_is_read_back_with_units_and_point_names(tmp_path, fmt):
         assert s["type"] == 58 and s["func_type"] == 1
         assert s["rsp_ent_name"].strip() == c.entity and s["rsp_node"] == c.node
         assert s["ordinate_axis_units_lab"].strip() == c.unit
+        assert s["rsp_dir"] == (-3 if c.name.split()[0] in ("bridge_disp", "bridge_acc",
+                                "rail_disp", "rail_acc") else 3)  # fmt: skip
         assert s["abscissa_inc"] == pytest.approx(dt, rel=1e-5)  # written as %13.5e
         assert np.allclose(s["data"], c.data, rtol=1e-10, atol=1e-300), c.name
     names = [c.entity for c in expected if c.name.startswith("force")]

@@ -296,3 +296,22 @@ def test_an_imported_basis_outside_the_cut_off_is_refused_or_its_end_logged(
         whole, _ = variant_basis({"model": entry}, {"f_max": top, "local_energy_share": 0.5}, "X")
     assert len(lowest["freq"]) == 1 and len(whole["freq"]) == len(bases["A"]["freq"])
     assert "ends at" not in caplog.text
+
+
+def test_export_basis_names_the_file_after_the_model(tmp_path, config):
+    """``export-basis`` of a basis made by rule modal's stage: results/export/A_basis.uff
+    (the basis' meta names its variant; it held the model's entry, a dict, before)."""
+    from conftest import cli
+    from maglev_bridge.pipeline.cases import expand, modal_sections
+    from maglev_bridge.pipeline.io import load_npz
+    from maglev_bridge.pipeline.modal import modal_stage
+
+    variants, _ = expand(config)
+    modal = {k: config["modal"][k] for k in ("f_max", "local_energy_share")}
+    npz = tmp_path / "A.npz"
+    modal_stage(modal_sections(config, variants, "A"), modal, "A", npz, tmp_path / "A.csv")
+    assert load_npz(npz)[1]["model"] == "A"
+    done = cli("export-basis", str(npz), "--format", "uff", cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "results/export/A_basis.uff").is_file()
+    assert "modes of model A from" in done.stdout

@@ -51,3 +51,13 @@ def test_the_results_diff_finds_a_relative_change_above_its_tolerance(tmp_path):
     ]
     (tmp_path / "same/sim/A.npz").unlink()
     assert diff.compare(old, tmp_path / "same")[1] == [f"{tmp_path / 'same/sim/A.npz'}: missing"]
+
+
+def test_the_results_readme_gives_each_vertical_channel_its_direction():
+    """The structure's motions downward positive, the train's accelerations and force upward
+    (they were all said to be downward)."""
+    root = Path(__file__).resolve().parents[2]
+    text = readme(yaml.safe_load((root / "workflow/schemas/outputs.yaml").read_text()))
+    assert "`bridge_disp`, `bridge_acc`, `rail_disp`, `rail_acc`, `residual_disp` downward" in text
+    assert "`body_acc`, `frame_acc`, `force` upward (on the train)" in text
+    assert "accelerations are downward positive" not in text

@@ -93,7 +93,8 @@ class Chunk(NamedTuple):
 
 class History(NamedTuple):
     """Histories of one coupled run at step 0 and every ``stride``-th step (column n // stride),
-    time on the last axis, vertical motions downward positive (SI). The kernel fills ``q`` to
+    time on the last axis, SI; the structure's motions downward positive, the train's upward
+    (``directions``). The kernel fills ``q`` to
     ``iterations``; the mid-span responses follow from q and qdd (empty rail fields in model B)."""
 
     t: np.ndarray  # (n_out,) [s]
@@ -139,6 +140,15 @@ def units() -> dict[str, str]:
         "iterations": "-", "bridge_disp": "m", "bridge_acc": "m/s^2", "rail_disp": "m",
         "rail_acc": "m/s^2", "residual_disp": "m",
     }  # fmt: skip
+
+
+def directions() -> dict[str, str]:
+    """The positive direction of every vertical History channel (README, exports): the
+    structure's responses downward (the modal shapes' sign), the train's accelerations and
+    the magnet force on the train upward (``vehicle.train``: heave up, attraction pulls the
+    module to the rail)."""
+    down = ("bridge_disp", "bridge_acc", "rail_disp", "rail_acc", "residual_disp")
+    return dict.fromkeys(down, "down") | dict.fromkeys(("body_acc", "frame_acc", "force"), "up")
 
 
 SINGLE = History._fields[2:9]  # q .. frame_acc: stored as float32 in results/sim/*.npz

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from ..interaction.state import units
+from ..interaction.state import directions, units
 from ..vehicle.train import point_names
 
 FORMATS = ("uff58", "csv")
@@ -65,7 +65,7 @@ def channels(
         for kind in ("disp", "acc"):
             key = f"{line}_{kind}"
             if key in run:
-                out.append(Channel(key, entity, kind, units()[key], node, -3, run[key]))
+                out.append(Channel(key, entity, kind, units()[key], node, _dir(key), run[key]))
     names, per = point_names(offsets, n_modules), len(offsets)
     for m in chosen:
         rows = sorted(range((m - 1) * per, m * per), key=lambda j: names[j])  # front pair first
@@ -73,15 +73,34 @@ def channels(
             node = 100 * m + int(names[j][4:])
             for kind in ("force", "gap", "current"):
                 out.append(
-                    Channel(f"{kind} {names[j]}", names[j], kind, units()[kind], node, 3,
-                            run[kind][j])
+                    Channel(f"{kind} {names[j]}", names[j], kind, units()[kind], node,
+                            _dir(kind), run[kind][j])
                 )  # fmt: skip
         for key in ("body_acc", "frame_acc"):
             entity = f"M{m:02d}"
             out.append(
-                Channel(f"{key} {entity}", entity, "acc", units()[key], 100 * m, 3, run[key][m - 1])
+                Channel(
+                    f"{key} {entity}",
+                    entity,
+                    "acc",
+                    units()[key],
+                    100 * m,
+                    _dir(key),
+                    run[key][m - 1],
+                )
             )
     return out
+
+
+def _dir(key: str) -> int:
+    """UFF direction of a channel: -3 (-Z) downward positive, 3 (+Z) upward or none."""
+    return -3 if directions().get(key) == "down" else 3
+
+
+def _header(c: Channel) -> str:
+    """CSV header ``name [unit]``, with ``, down+`` / ``, up+`` for a vertical channel."""
+    way = directions().get(c.name.split()[0])
+    return f"{c.name} [{c.unit}{f', {way}+' if way else ''}]"
 
 
 def time_step(t: np.ndarray) -> float:
@@ -93,10 +112,10 @@ def time_step(t: np.ndarray) -> float:
 
 
 def write_csv(path: Path | str, t: np.ndarray, chans: list[Channel]) -> None:
-    """One row per stored step: ``t [s]`` and ``name [unit]`` per channel."""
+    """One row per stored step: ``t [s]`` and ``name [unit, direction+]`` per channel."""
     import pandas as pd
 
-    table = pd.DataFrame({"t [s]": t} | {f"{c.name} [{c.unit}]": c.data for c in chans})
+    table = pd.DataFrame({"t [s]": t} | {_header(c): c.data for c in chans})
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     table.to_csv(path, index=False, float_format="%.9g")
 

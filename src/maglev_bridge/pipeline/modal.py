@@ -79,13 +79,14 @@ def variant_basis(
         basis["freq"][0],
     )
     meta = {
-        "model": model,
+        **{k: v for k, v in sections.items() if k != "model"},
+        "model": model,  # the variant's name (its entry, as an imported basis keeps it, below)
+        "model_entry": sections["model"],
         "element_counts": counts,
         "n_nodes": len(mesh.nodes),
         "n_free_dofs": int((~mesh.fixed).sum()),
         "f_max": modal_cfg["f_max"],
         "local_energy_share": modal_cfg["local_energy_share"],
-        **sections,
     }
     return basis, meta
 
