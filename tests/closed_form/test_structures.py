@@ -152,3 +152,41 @@ def test_the_readme_example_is_a_two_span_continuous_girder(config):
     one = model_basis(c, "span30", 12.0, 0.5)["freq"]
     assert two[0] == pytest.approx(one[0], rel=1e-9)
     assert two[1] / two[0] == pytest.approx((3.9266 / np.pi) ** 2, rel=2e-3)
+
+
+SPANWISE = {  # structures whose lowest modes bend span by span
+    "via4x20": {"girder_lines_y": [0.0], "spans": [20.0] * 4, "joint_gap": 0.1,
+                "girder_dx": 0.2, "bearings_x": [0.0, 20.0],
+                "output": {"span": 1, "line": 0, "x": 10.0}},
+    "cont2x32": {"girder_lines_y": [0.0], "spans": [64.0], "bearings_x": [0.0, 32.0, 64.0],
+                 "girder_dx": 0.2, "output": {"span": 0, "line": 0, "x": 16.0}},
+}  # fmt: skip
+
+
+def test_modes_are_described_span_by_span(config):
+    """4 x 20 m simple spans: the four lowest modes are the spans' first bendings in phase
+    patterns (they read "4th, 3rd, 2nd, 1st vertical bending" when half-waves were
+    counted over the whole line); 2 x 32 m continuous: the lowest is first bending of both
+    spans in opposite phase (antisymmetric; it read "2nd"), the next in phase; one span (model
+    A) is described as before."""
+    from maglev_bridge.pipeline.cases import merge
+    from maglev_bridge.structure.bridge import model_basis
+
+    models = {"v4": {"structure": "via4x20", "track": "f_rail"},
+              "c2": {"structure": "cont2x32", "track": "f_rail"}}  # fmt: skip
+    c = merge(config, {"structures": SPANWISE, "models": models})
+
+    def lowest(model, n):
+        b = model_basis(c, model, 30.0, 0.5)
+        return [str(d) for d, k in zip(b["description"], b["kind"], strict=True)
+                if k == "global"][:n]  # fmt: skip
+
+    four = lowest("v4", 4)  # a degenerate quadruplet: any mix of the spans' first modes
+    assert all(d.startswith("1st vertical bending of spans ") for d in four), four
+    first, second = lowest("c2", 2)
+    assert first in {f"1st vertical bending of spans 1, 2 (phases {p}) (single girder)"
+                     for p in ("+ -", "- +")}  # fmt: skip
+    assert second in {f"1st vertical bending of spans 1, 2 (phases {p}) (single girder)"
+                      for p in ("+ +", "- -")}  # fmt: skip
+    assert lowest("A", 2) == ["1st vertical bending (girders in phase)",
+                              "1st vertical bending (girders in anti-phase)"]  # fmt: skip

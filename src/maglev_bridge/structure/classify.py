@@ -69,17 +69,65 @@ def dominant_wavelength(
     return out
 
 
-def describe_global(w_lines: np.ndarray, vertical_share: float, diaphragm_share: float) -> str:
-    """Human description of a bridge mode from the girder-line shapes (2, n_x) and the
-    energy shares of girder vertical translation and of the diaphragms."""
+SPAN_SHARE = 0.1  # a span takes part in a mode when its line carries this share of the
+# largest span's energy; a segment between bearings shorter than this share of the longest is
+# a joint (two girder ends and the gap), not a span
+
+
+def span_segments(x: np.ndarray, bearing: np.ndarray) -> list[slice]:
+    """The spans of a girder line: node ranges between consecutive bearings (``bearing``:
+    the nodes whose uz is restrained), joints left out; one span without two bearings."""
+    at = np.flatnonzero(bearing)
+    pieces = [(a, b) for a, b in zip(at[:-1], at[1:], strict=True)]
+    if not pieces:
+        return [slice(0, len(x))]
+    longest = max(x[b] - x[a] for a, b in pieces)
+    return [slice(a, b + 1) for a, b in pieces if x[b] - x[a] >= SPAN_SHARE * longest]
+
+
+def _half_waves(w: np.ndarray) -> int:
+    significant = w[np.abs(w) > 0.05 * np.abs(w).max()]
+    return 1 + int(np.sum(np.diff(np.sign(significant)) != 0))
+
+
+def _ordinal(n: int) -> str:
+    return ORDINAL.get(n, f"{n}th")
+
+
+def _bending(main: np.ndarray, spans: list[slice]) -> str:
+    """The bending of the main girder line, counted span by span: one span, or the spans that
+    move (``SPAN_SHARE``) with their half-waves and the sign pattern of their largest lobes."""
+    if len(spans) < 2:
+        return f"{_ordinal(_half_waves(main))} vertical bending"
+    energy = np.array([(main[s] ** 2).sum() for s in spans])
+    moving = [k for k in range(len(spans)) if energy[k] >= SPAN_SHARE * energy.max()]
+    waves = [_half_waves(main[spans[k]]) for k in moving]
+    if len(moving) == 1:
+        return f"span {moving[0] + 1}, {_ordinal(waves[0])} vertical bending"
+    signs = " ".join("+" if main[spans[k]][np.argmax(np.abs(main[spans[k]]))] > 0 else "-"
+                     for k in moving)  # fmt: skip
+    names = ", ".join(str(k + 1) for k in moving)
+    if len(set(waves)) == 1:
+        return f"{_ordinal(waves[0])} vertical bending of spans {names} (phases {signs})"
+    return f"coupled spans {names} (half-waves {'/'.join(map(str, waves))}, phases {signs})"
+
+
+def describe_global(
+    w_lines: np.ndarray,
+    vertical_share: float,
+    diaphragm_share: float,
+    spans: list[slice] | None = None,
+) -> str:
+    """Human description of a bridge mode from the girder-line shapes (2, n_x), the energy
+    shares of girder vertical translation and of the diaphragms, and the girder line's spans
+    (``span_segments``; None: one span): the half-waves are counted per span."""
     if diaphragm_share > 0.5:
         return "diaphragm bending"
     if vertical_share < 0.3:  # diaphragms share the twist of a grillage; a lone girder's is pure
         return "girder torsion" + (" with diaphragm bending" if diaphragm_share > 0 else "")
     energy = (w_lines**2).sum(axis=1)
     main = w_lines[np.argmax(energy)]
-    significant = main[np.abs(main) > 0.05 * np.abs(main).max()]
-    n_half = 1 + int(np.sum(np.diff(np.sign(significant)) != 0))
+    bending = _bending(main, spans or [slice(0, len(main))])
     ratio = energy.min() / energy.max()
     if len(w_lines) == 1:
         pairing = "single girder"
@@ -89,7 +137,7 @@ def describe_global(w_lines: np.ndarray, vertical_share: float, diaphragm_share:
         pairing = "girders in phase"
     else:
         pairing = "girders in anti-phase"
-    return f"{ORDINAL.get(n_half, f'{n_half}th')} vertical bending ({pairing})"
+    return f"{bending} ({pairing})"
 
 
 def classify(
@@ -116,12 +164,17 @@ def classify(
         local = kind == "local"
         relative = lines["phi_rail_uz"] - girder_at_rail(lines)
         wavelength[local] = dominant_wavelength(lines["x_rail"], relative[:, :, local])
+    girder = mesh.lines("girder")[0]
+    bearing = mesh.fixed[girder, UZ] if mesh.fixed is not None else np.zeros(len(girder), bool)
+    spans = span_segments(mesh.nodes[girder, 0], bearing)
     description = [
         f"F-rail local (wavelength {wl:.1f} m)"
         if k == "local"
         else f"axial ({rail_share[m]:.0%} in the F-rail)"
         if k == "axial"
-        else describe_global(lines["phi_girder_uz"][:, :, m], vertical_share[m], dia_share[m])
+        else describe_global(
+            lines["phi_girder_uz"][:, :, m], vertical_share[m], dia_share[m], spans
+        )
         for m, (k, wl) in enumerate(zip(kind, wavelength, strict=True))
     ]
     return {
