@@ -191,11 +191,26 @@ def test_config_identified_set_is_what_the_dag_identified(config):
     found = yaml.safe_load(path.read_text())["identified"]
     ours = config["identification"]["identified"]
     assert set(found) == set(ours)
-    for u in ident.unknowns(config["identification"]["unknowns"]):
-        if u.categorical:
-            assert found[u.name] == ours[u.name], u.name
-        else:
-            assert found[u.name] == pytest.approx(ours[u.name], abs=2e-3 * (u.hi - u.lo)), u.name
+    assert ident.identified_mismatch(ours, found, config["identification"]["unknowns"]) == []
+
+
+def test_a_config_whose_identified_set_is_not_identifys_stops_the_paper(tmp_path, config):
+    """The paper's job checks the set the *_id runs used against rule identify's: a changed
+    value (and a changed choice) is refused naming both values, with the block to paste."""
+    from maglev_bridge.pipeline.identification import IdentificationMismatch, check_identified
+
+    spec, used = config["identification"]["unknowns"], config["identification"]["identified"]
+    found = dict(used, zeta=used["zeta"] + 0.003, load_model="spread")
+    path = tmp_path / "identified.yaml"
+    path.write_text(yaml.safe_dump({"identified": found}))
+    with pytest.raises(IdentificationMismatch) as e:
+        check_identified(path, used, spec)
+    text = str(e.value)
+    assert f"zeta: config {used['zeta']!r}, identify {found['zeta']!r}" in text
+    assert "load_model: config 'point', identify 'spread'" in text
+    assert "identification:\n  identified:\n" in text and "    load_model: spread\n" in text
+    path.write_text(yaml.safe_dump({"identified": dict(used, zeta=used["zeta"] + 1e-5)}))
+    check_identified(path, used, spec)  # within the optimiser's resolution: accepted
 
 
 def test_a_sample_that_shapes_the_modes_runs_on_its_own_basis(config, spec):

@@ -393,6 +393,15 @@ def sampled_out(cfg):
     return cfg
 
 
+def identified_check():
+    """What the paper checks against rule identify's answer before it prints it: the config's
+    identified set (the one the *_id runs use) and the unknowns' ranges; {} without one."""
+    ident = config.get("identification", {})
+    if not HAS_IDENTIFIED:
+        return {}
+    return {"identified": ident["identified"], "unknowns": ident["unknowns"]}
+
+
 def uq_set_scenarios():
     """The comparison's status columns -> the scenario of their set (pipeline.uq.set_scenarios),
     {} without identification unknowns."""

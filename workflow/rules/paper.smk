@@ -40,7 +40,7 @@ for _name, _with_uq, _dir in (("paper", True, "results/paper"),
             manifest=manifest(_name),
             **({"pdf": f"{_dir}/paper.pdf"} if _with_uq else {}),
         params:
-            **job_params(_name),
+            **job_params(_name, **identified_check()),
         log:
             f"results/logs/{_name}.log",
         conda:

@@ -60,6 +60,30 @@ def unknowns(spec: dict[str, Any]) -> list[Unknown]:
     return out
 
 
+IDENTIFIED_ATOL = 2e-3  # of each unknown's range: twice Nelder-Mead's xatol (1e-3 of the
+# range), since two modal extractions differ in their last digits (ARPACK's random start)
+
+
+def identified_mismatch(
+    used: dict[str, Any], found: dict[str, Any], spec: dict[str, Any]
+) -> list[tuple[str, Any, Any, float]]:
+    """(unknown, value used, value found, tolerance) of every unknown whose identified value
+    ``used`` (the config's, which the identified runs use) is not the one ``found`` by the
+    identification, within ``IDENTIFIED_ATOL`` of its range (a choice must be equal); an
+    unknown missing on either side is a mismatch too."""
+    out = []
+    for u in unknowns(spec):
+        a, b = used.get(u.name), found.get(u.name)
+        if u.categorical:
+            if a != b:
+                out.append((u.name, a, b, 0.0))
+            continue
+        tol = IDENTIFIED_ATOL * (u.hi - u.lo)
+        if a is None or b is None or abs(float(a) - float(b)) > tol:
+            out.append((u.name, a, b, tol))
+    return out
+
+
 def set_key(config: dict[str, Any], key: str, value: Any) -> dict[str, Any]:
     """A deep copy of ``config`` with the dotted ``key`` set to ``value``; a path that does not
     exist raises KeyError naming it."""

@@ -179,3 +179,26 @@ def _rounded(value: Any) -> Any:
     """Four significant digits: the identified set is a physical estimate, not a bit pattern."""
     value = _plain(value)
     return float(f"{value:.4g}") if isinstance(value, float) else value
+
+
+class IdentificationMismatch(ValueError):
+    """The config's identified set is not what rule identify found in this DAG."""
+
+
+def check_identified(identified_yaml: str | Path, used: dict[str, Any], spec: dict[str, Any]):
+    """Refuse, naming each value, a config whose ``identification.identified`` (what the
+    identified runs A_id / B_id ran) is not the set rule identify wrote to ``identified_yaml``
+    (``analysis.identification.identified_mismatch``), with the block that updates the config."""
+    found = yaml.safe_load(Path(identified_yaml).read_text())["identified"]
+    bad = ident.identified_mismatch(used, found, spec)
+    if bad:
+        lines = [f"{name}: config {a!r}, identify {b!r} (tolerance {tol:.3g})"
+                 for name, a, b, tol in bad]  # fmt: skip
+        block = yaml.safe_dump({"identification": {"identified": found}}, sort_keys=False)
+        raise IdentificationMismatch(
+            f"{identified_yaml} (rule identify) is not the identified set the runs *_id used "
+            f"(workflow/config/config.yaml identification.identified):\n  "
+            + "\n  ".join(lines)
+            + "\nUpdate the config with its values, then run snakemake again:\n"
+            + block
+        )
