@@ -163,13 +163,15 @@ def test_an_imported_basis_refuses_the_static_correction(tmp_path, bases, sectio
         run_case(mf.read(tmp_path / "A"), CASE, sections | {"modal": modal}, "A_100_csv")
 
 
-def _imported_config(tmp_path, basis_path, truncation="none"):
+def _imported_config(tmp_path, basis_path, truncation="none", own=""):
+    """An overlay with model A_ext on ``basis_path`` (``own``: its entry's extra keys) and
+    ``modal.truncation``, which the structure models follow."""
     overlay = tmp_path / "imported.yaml"
     overlay.write_text(
         f"modal: {{truncation: {truncation}}}\n"
         "models:\n"
         f"  A_ext: {{basis: {basis_path}, output: {{line: 0, x: 12.5}}, length: 25.0, "
-        "track: f_rail}\n"
+        f"track: f_rail{own}}}\n"
         "cases:\n"
         "  A_ext_100: {model: A_ext, speed_kmh: 100.0}\n"
     )
@@ -214,12 +216,32 @@ def test_a_bad_imported_model_entry_is_refused_naming_its_key(tmp_path, bases, e
 
 
 def test_the_static_correction_on_an_imported_basis_is_refused_before_any_job(tmp_path, bases):
-
+    """Set on the imported model's entry; and on a structure model's entry, where
+    modal.truncation governs."""
     mf.write_csv(tmp_path / "A_basis", bases["A"])
-    overlay = _imported_config(tmp_path, tmp_path / "A_basis", truncation="static")
+    overlay = _imported_config(tmp_path, tmp_path / "A_basis", own=", truncation: static")
     done = cli("run", "A_ext_100", "--config", str(overlay))
     assert done.returncode == 2
-    assert "config key 'modal.truncation': static needs the static flexibility" in done.stderr
+    assert "config key 'models.A_ext.truncation': static needs the static flexibility" in (
+        done.stderr
+    )
+    (tmp_path / "own.yaml").write_text("models: {A: {truncation: none}}\n")
+    done = cli("list", "--config", str(tmp_path / "own.yaml"))
+    assert done.returncode == 2 and "['truncation'] belong to an imported basis" in done.stderr
+
+
+def test_an_imported_basis_keeps_its_own_truncation_beside_the_default(tmp_path, bases):
+    """modal.truncation stays augmented for the structure models; the imported model runs with
+    none (recorded in its run's meta), and the structure model A with the augmentation."""
+    from maglev_bridge.pipeline import io
+
+    mf.write_csv(tmp_path / "A_basis", bases["A"])
+    overlay = _imported_config(tmp_path, tmp_path / "A_basis", truncation="augmented")
+    for case, expected in (("A_ext_100", "none"), ("A_100", "augmented")):
+        out = tmp_path / f"{case}.npz"
+        done = cli("run", case, "--config", str(overlay), "--out", str(out))
+        assert done.returncode == 0, done.stderr[-2000:]
+        assert io.load_npz(out)[1]["truncation"] == expected
 
 
 def test_an_edited_imported_basis_reruns_its_modes(tmp_path, bases):

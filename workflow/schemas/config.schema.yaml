@@ -96,6 +96,7 @@ properties:
         basis: {type: string, minLength: 1, description: "an imported modal basis: a CSV folder or a .uff/.unv file, relative to the working directory (docs/modal-basis.md)"}
         output: {type: object, additionalProperties: false, required: [line, x], properties: {line: {type: integer, minimum: 0}, x: {type: number, minimum: 0}}, description: "the imported basis' output point: girder line and x [m]"}
         length: {type: number, exclusiveMinimum: 0, maximum: 10000, description: "length the train crosses from x = 0 [m] (imported basis)"}
+        truncation: {enum: [none, static, augmented], description: "an imported basis' modes above modal.f_max: none, the default and the only one it can take (no static flexibility in the file); a structure model follows modal.truncation"}
 
   bridge:
     type: object

@@ -225,10 +225,11 @@ def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict)
     from ..structure.residual import run_modal
 
     sections = variant_sections(config, variants, case["model"])
-    if not with_track(config["models"][sections.pop("base")]):
+    entry = config["models"][sections.pop("base")]
+    if not with_track(entry):
         del sections["track"]  # a model without F-rail reads no track section
     sections["simulation"] = config["simulation"]
-    sections["modal"] = run_modal(config["modal"])
+    sections["modal"] = run_modal(config["modal"], entry)  # the model's own truncation
     if case.get("irregularity_seed") is not None:
         sections["irregularity"] = config["irregularity"]
     return sections

@@ -196,7 +196,7 @@ def _model_entry_messages(name: str, entry: dict[str, Any], structures: dict) ->
     ``length``), not both."""
     key = f"config key 'models.{name}"
     if "structure" in entry:
-        extra = [k for k in IMPORTED if k in entry]
+        extra = [k for k in (*IMPORTED, "truncation") if k in entry]  # a structure's: modal.
         if extra:
             return [f"{key}': {extra} belong to an imported basis, not to a structure entry"]
         if entry["structure"] not in structures:

@@ -48,22 +48,16 @@ def problems(
 def _imported_messages(
     config: dict[str, Any], variants: dict[str, dict], cases: dict[str, dict]
 ) -> list[str]:
-    """A case on an imported basis cannot take the static correction (no static flexibility
-    in the file): ``modal.truncation`` ``static`` or ``augmented`` is refused for it, naming
-    the model."""
-    truncation = config["modal"]["truncation"]
-    if truncation == "none":
-        return []
-    models = sorted({
-        variants[c["model"]]["base"] for c in cases.values()
-        if "basis" in config["models"][variants[c["model"]]["base"]]
-        and not c.get("local_wavelengths")
-    })  # fmt: skip
+    """An imported basis carries no static flexibility: its model runs with truncation
+    ``none`` (``residual.model_truncation``), and a ``static`` or ``augmented`` set on its
+    entry is refused, naming the key."""
+    del variants, cases  # every imported model is checked, run or not
     return [
-        f"config key 'modal.truncation': {truncation} needs the static flexibility of the modes "
-        f"left out, which the imported basis of model {m} (models.{m}.basis) does not carry: set "
-        "modal.truncation: none"
-        for m in models
+        f"config key 'models.{name}.truncation': {entry['truncation']} needs the static "
+        f"flexibility of the modes left out, which the imported basis (models.{name}.basis) does "
+        "not carry: only none"
+        for name, entry in config["models"].items()
+        if "basis" in entry and entry.get("truncation", "none") != "none"
     ]
 
 

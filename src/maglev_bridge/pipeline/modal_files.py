@@ -8,7 +8,8 @@ displacement ``uz`` and rotation about the transverse axis ``ry`` at the nodes o
 girder line and, with the F-rail, every rail line (the lines of one kind on one x grid, track
 0 the loaded one); the output point (line, x) and the length a train crosses; and, for rail-pad
 dashpots, the fastener springs (upper and lower node). An imported basis carries no static
-flexibility (it needs the stiffness matrix), so it runs with ``modal.truncation: none``, and
+flexibility (it needs the stiffness matrix), so its model runs with truncation ``none``
+(``residual.model_truncation``, whatever ``modal.truncation`` the structure models take), and
 no classification beyond an optional ``kind`` and ``wavelength`` per mode.
 
 CSV bundle (a folder): ``modes.csv`` (``mode``, ``freq [Hz]``, ``modal_mass [kg]``, optional

@@ -51,13 +51,22 @@ TRUNCATIONS = ("none", "static", "augmented")
 RANK_TOLERANCE = 3e-2
 
 
-def run_modal(modal: dict[str, Any]) -> dict[str, Any]:
-    """What a coupled run reads of the ``modal`` config section: ``truncation`` and, where it
-    is ``augmented``, ``augmented_f_max`` (the pseudo-modes' cut-off)."""
-    keys = (
-        ("truncation", "augmented_f_max") if modal["truncation"] == "augmented" else ("truncation",)
+def model_truncation(modal: dict[str, Any], entry: dict[str, Any] | None = None) -> str:
+    """A model's truncation: its entry's own ``truncation``, else ``none`` for an imported
+    basis (``basis``: it carries no static flexibility), else ``modal.truncation``."""
+    entry = entry or {}
+    return entry.get("truncation", "none" if "basis" in entry else modal["truncation"])
+
+
+def run_modal(modal: dict[str, Any], entry: dict[str, Any] | None = None) -> dict[str, Any]:
+    """What a coupled run of the model ``entry`` reads of the ``modal`` config section: its
+    ``truncation`` (``model_truncation``) and, where it is ``augmented``, ``augmented_f_max``
+    (the pseudo-modes' cut-off)."""
+    truncation = model_truncation(modal, entry)
+    out = {"truncation": truncation}
+    return out | (
+        {"augmented_f_max": modal["augmented_f_max"]} if truncation == "augmented" else {}
     )
-    return {k: modal[k] for k in keys}
 
 
 def line_dofs(nodes: np.ndarray) -> np.ndarray:
