@@ -59,6 +59,8 @@ def test_a_basis_through_uff_drives_the_run_to_its_six_digits(
     b = bases["A"]
     back = mf.read(tmp_path / "A.uff", {"line": 0, "x": float(b["output_x"])}, float(b["length"]))
     assert np.allclose(back["freq"], b["freq"], rtol=5e-6, atol=0)
+    assert np.array_equal(back["kind"], b["kind"])  # in the 55 datasets' id lines
+    assert np.array_equal(back["wavelength"], b["wavelength"], equal_nan=True)
     for key in ("phi_girder_uz", "phi_girder_ry", "phi_rail_uz", "phi_rail_ry"):
         assert np.all(np.abs(back[key] - b[key]) <= 5.0001e-6 * np.abs(b[key])), key
     run = run_case(back, CASE, untruncated, "A_100_uff")[0]

@@ -21,7 +21,8 @@ digits, so a basis goes through CSV and back unchanged.
 
 UFF: dataset 164 (units: SI required), 2411 (nodes), 2467 (groups ``girder 0``, ``rail 0``,
 ..., ``springs upper`` / ``springs lower``, node order kept) and one 55 per mode (normal mode,
-six values per node: ux uy uz rx ry rz; frequency and modal mass in record 7). Dataset 55
+six values per node: ux uy uz rx ry rz; frequency and modal mass in record 7; its kind and
+wavelength in id lines 3 and 4, ``kind local``, ``wavelength [m] 7.2``). Dataset 55
 holds 6 significant digits (E13.5), as every UFF writer does, so a basis through UFF keeps 6
 digits; the output point and the length are not UFF items and come with the import (from the
 config entry that names the file).
@@ -58,6 +59,10 @@ GROUP_SETS = dict.fromkeys(  # a 2467 group's active sets: none
     ("active_constraint_set_no_for_group", "active_restraint_set_no_for_group",
      "active_load_set_no_for_group", "active_dof_set_no_for_group",
      "active_temperature_set_no_for_group", "active_contact_set_no_for_group"), 0)  # fmt: skip
+
+
+KIND_ID, WAVELENGTH_ID = "kind ", "wavelength [m] "  # a mode's classification in its 55
+# dataset's id lines 3 and 4 (UFF has no item for it; another writer's files leave them out)
 
 
 class BasisFileError(ValueError):
@@ -142,7 +147,9 @@ def write_uff(path: Path | str, basis: dict[str, np.ndarray]) -> None:
         at = shapes[shapes["mode"] == m + 1].drop_duplicates("node").set_index("node").loc[ids]
         zero = np.zeros(len(ids))
         sets.append(pyuff.prepare_55(
-            id1=f"mode {m + 1}", id2="maglev-bridge modal basis", id3="", id4="", id5="",
+            id1=f"mode {m + 1}", id2="maglev-bridge modal basis",
+            id3=f"{KIND_ID}{basis['kind'][m]}", id4=f"{WAVELENGTH_ID}{float(basis['wavelength'][m])!r}",
+            id5="",
             model_type=1, analysis_type=2, data_ch=2, spec_data_type=8, data_type=2,
             n_data_per_node=6, load_case=1, mode_n=m + 1, freq=float(basis["freq"][m]),
             modal_m=float(basis["modal_mass"][m]), modal_damp_vis=0.0, modal_damp_his=0.0,
@@ -272,6 +279,12 @@ def read_uff(path: Path | str, output: dict | None = None, length: float | None 
     modes = pd.DataFrame({"mode": [int(s["mode_n"]) for s in by[55]],
                           "freq": [float(s["freq"]) for s in by[55]],
                           "modal_mass": [float(s["modal_m"]) for s in by[55]]})  # fmt: skip
+    kinds = [str(s.get("id3", "")).strip() for s in by[55]]
+    if all(k.startswith(KIND_ID) for k in kinds):  # written by write_uff: the classification
+        modes["kind"] = [k[len(KIND_ID) :] for k in kinds]
+        lengths = [str(s.get("id4", "")).strip() for s in by[55]]
+        modes["wavelength"] = [float(w[len(WAVELENGTH_ID) :]) if w.startswith(WAVELENGTH_ID)
+                               else np.nan for w in lengths]  # fmt: skip
     shapes = pd.concat([pd.DataFrame({"node": s["node_nums"].astype(int), "mode": int(s["mode_n"]),
                                       "uz": s["r3"], "ry": s["r5"]}) for s in by[55]])  # fmt: skip
     springs = None
