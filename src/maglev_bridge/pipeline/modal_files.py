@@ -148,7 +148,8 @@ def write_uff(path: Path | str, basis: dict[str, np.ndarray]) -> None:
         zero = np.zeros(len(ids))
         sets.append(pyuff.prepare_55(
             id1=f"mode {m + 1}", id2="maglev-bridge modal basis",
-            id3=f"{KIND_ID}{basis['kind'][m]}", id4=f"{WAVELENGTH_ID}{float(basis['wavelength'][m])!r}",
+            id3=f"{KIND_ID}{basis['kind'][m]}",
+            id4=f"{WAVELENGTH_ID}{float(basis['wavelength'][m])!r}",
             id5="",
             model_type=1, analysis_type=2, data_ch=2, spec_data_type=8, data_type=2,
             n_data_per_node=6, load_case=1, mode_n=m + 1, freq=float(basis["freq"][m]),
