@@ -85,3 +85,33 @@ def test_a_log_axis_of_any_span_is_labelled_without_overlap():
                      if t.get_text() and y0 <= t.get_position()[1] <= y1]  # fmt: skip
             assert len(drawn) >= 2, ((lo, hi), [t.get_text() for t in drawn])
         plt.close(fig)
+
+
+def test_the_generic_study_chart_plots_against_the_swept_value():
+    """``case_chart`` with ``swept``: the panels against the swept value, in its order, with
+    the axis labelled and each panel's label from the scales (no raw key as a title); without
+    it, a bar per case on an axis labelled "case"; a case without a value is refused."""
+    import pandas as pd
+    import pytest
+
+    from maglev_bridge.report.plotting import case_bars
+    from maglev_bridge.report.study_figures import case_chart
+
+    csv = pd.DataFrame({"case": ["A_z4_100", "A_100", "A_z3_100"], "rail_acc80_max": [1, 3, 2]})
+    scales = {"rail_acc80_max": [1.0, "F-rail acc. 80 Hz [m/s$^2$]"]}
+    swept = {"label": "zeta [-]", "values": {"A_100": 0.02, "A_z3_100": 0.03, "A_z4_100": 0.04}}
+    data = case_chart(csv, ["rail_acc80_max"], scales, swept)
+    assert list(data["x"]) == [0.02, 0.03, 0.04] and list(data["labels"])[0] == "A_100"
+    ax = case_bars(**data).axes[0]
+    assert ax.get_xlabel() == "zeta [-]" and ax.get_ylabel() == scales["rail_acc80_max"][1]
+    assert ax.get_title(loc="left") == ""
+    assert list(ax.lines[0].get_ydata()) == [3, 2, 1]
+    bars = case_bars(**case_chart(csv, ["rail_acc80_max"], {})).axes[0]
+    assert bars.get_xlabel() == "case" and bars.get_ylabel() == "rail_acc80_max"
+    with pytest.raises(ValueError, match=r"no value for the cases \['A_z4_100'\]"):
+        case_chart(
+            csv,
+            ["rail_acc80_max"],
+            scales,
+            {"label": "z", "values": {"A_100": 0.02, "A_z3_100": 0.03}},
+        )

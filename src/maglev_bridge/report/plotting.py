@@ -314,15 +314,25 @@ def composite_chart(
     return finish(fig)
 
 
-def case_bars(labels: list[str], columns: dict[str, np.ndarray], ylabels: dict[str, str]) -> Figure:
-    """One bar panel per column: the value of every case (``labels``) side by side."""
+def case_bars(
+    labels: list[str],
+    columns: dict[str, np.ndarray],
+    ylabels: dict[str, str],
+    x: np.ndarray | None = None,
+    xlabel: str = "case",
+) -> Figure:
+    """One panel per column: against the swept value ``x`` (markers joined in its order,
+    axis ``xlabel``), or without one a bar per case (``labels``) side by side."""
     fig, axes = plt.subplots(
         len(columns), 1, figsize=(7.0, 1.8 * len(columns) + 0.4), sharex=True, squeeze=False
     )
-    x = np.arange(len(labels))
     for ax, (name, values) in zip(axes[:, 0], columns.items(), strict=True):
-        ax.bar(x, values, width=0.6, color="tab:blue")
+        if x is None:
+            ax.bar(np.arange(len(labels)), values, width=0.6, color="tab:blue")
+        else:
+            ax.plot(x, values, "o-", color="tab:blue", ms=4)
         ax.set_ylabel(ylabels.get(name, name))
-        ax.set_title(name, loc="left")
-    axes[-1, 0].set_xticks(x, labels, rotation=30, ha="right")
+    if x is None:
+        axes[-1, 0].set_xticks(np.arange(len(labels)), labels, rotation=30, ha="right")
+    axes[-1, 0].set_xlabel(xlabel)
     return finish(fig)

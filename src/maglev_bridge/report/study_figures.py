@@ -4,10 +4,10 @@ against speed) and of the forest plot of the UQ: loaded tables in, the keyword a
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-if TYPE_CHECKING:
-    import pandas as pd
+import numpy as np
+import pandas as pd
 
 ACC = "acc. [m/s$^2$]"
 
@@ -174,12 +174,34 @@ def uq_forest(
     return {"rows": rows, "scenarios": list(dict.fromkeys(bands["scenario"]))}
 
 
-def case_chart(csv: pd.DataFrame, columns: list[str], scales: dict[str, list]) -> dict[str, Any]:
-    """Any study table: one bar panel per column, one bar per case. ``scales``: column ->
-    [factor, label] for display (e.g. ``bridge_defl_max: [1000.0, "max deflection [mm]"]``);
-    columns without one are shown in SI under their own name."""
+def case_chart(
+    csv: pd.DataFrame,
+    columns: list[str],
+    scales: dict[str, list],
+    swept: dict[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Any study table: one panel per column. ``scales``: column -> [factor, label] for
+    display (e.g. ``bridge_defl_max: [1000.0, "max deflection [mm]"]``); columns without one
+    are shown in SI under their own name. ``swept``: what the study varies, ``{label: "zeta
+    [-]", values: {case: value}}`` (each case's value) or ``{label, column}`` (a column of the
+    table, e.g. ``speed_kmh``): the panels then plot against it; without it, one bar per
+    case."""
+    table = csv
+    x = None
+    if swept is not None:
+        if "column" in swept:
+            x = csv[swept["column"]].to_numpy(float)
+        else:
+            missing = sorted(set(csv["case"]) - set(swept["values"]))
+            if missing:
+                raise ValueError(f"swept.values has no value for the cases {missing}")
+            x = csv["case"].map(swept["values"]).to_numpy(float)
+        order = np.argsort(x, kind="stable")
+        table, x = csv.iloc[order], x[order]
     return {
-        "labels": list(csv["case"]),
-        "columns": {c: scales.get(c, [1.0])[0] * csv[c].to_numpy() for c in columns},
-        "ylabels": {c: s[1] for c, s in scales.items() if len(s) > 1},
+        "labels": list(table["case"]),
+        "columns": {c: scales.get(c, [1.0])[0] * table[c].to_numpy() for c in columns},
+        "ylabels": {c: scales[c][1] if len(scales.get(c, [])) > 1 else c for c in columns},
+        "x": x,
+        "xlabel": swept["label"] if swept is not None else "case",
     }
