@@ -27,6 +27,7 @@ import yaml
 from IPython.display import HTML, Markdown, display
 
 from maglev_bridge.pipeline import io
+from maglev_bridge.report import print_tables
 from maglev_bridge.report.registry import FIGURES
 
 ROOT = Path.cwd()
@@ -90,14 +91,27 @@ def inline(text):
     return mistune.html(text).strip().removeprefix("<p>").removesuffix("</p>")
 
 
-def table(df, caption):
-    """A compact left-aligned table under its numbered caption; floats with 4 significant
-    digits."""
-    styled = df.style.format(precision=4, na_rep="").hide(axis="index").set_table_styles(
-        [{"selector": "td, th", "props": "text-align: left; padding: 2px 6px; "
-                                         "font-size: 0.85em"}])
-    display(HTML(f'<figure class="paper-table"><figcaption>{inline(numbered("Table", caption))}'
-                 f"</figcaption>{styled.to_html()}</figure>"))
+def table(df, caption, colour=None, uuid=None, styles=()):
+    """A compact left-aligned table under its numbered caption, cells with 4 significant
+    digits (``print_tables.cell``), laid out for print (``print_tables.layout``): on a
+    landscape page when a portrait one is too narrow, in column groups that repeat the row
+    keys when a landscape one is too; ``colour``: a row's style from the whole row."""
+    page, groups = print_tables.layout(df)
+    label = numbered("Table", caption)
+    props = "text-align: left; vertical-align: top; padding: 2px 6px; font-size: 0.85em"
+    for k, columns in enumerate(groups):
+        styled = df[columns].style.format(print_tables.cell).format_index(
+            print_tables.cell, axis=1).hide(axis="index").set_table_styles(
+            [{"selector": "td, th", "props": props}, *styles])
+        if colour is not None:
+            styled = styled.apply(lambda row: [colour(df.loc[row.name])] * len(row), axis=1)
+        if uuid is not None and k == 0:
+            styled = styled.set_uuid(uuid)
+        head = label if k == 0 else (f"{label.split('.')[0]}.{label.split('.')[1]} (continued: "
+                                     f"{', '.join(c for c in columns if c not in groups[0][:1])})")
+        wide = " wide" if page is print_tables.LANDSCAPE else ""
+        display(HTML(f'<figure class="paper-table{wide}"><figcaption>{inline(head)}'
+                     f"</figcaption>{styled.to_html()}</figure>"))
 
 
 n_match = int((comparison["status"] == "match").sum())
@@ -726,22 +740,18 @@ shown = shown[["id", "quantity", "unit", "paper", "tolerance", "reproduced", "re
                "status", "identified", "rel_error_identified", "status_identified",
                *(band_columns + ["band vs status"] if band_columns else []),
                "why it differs"]]
-styles = [{"selector": "td, th", "props": "text-align: left; vertical-align: top; "
-                                           "padding: 3px 6px; font-size: 0.85em"},
-          {"selector": "td:last-child", "props": "min-width: 22em"}]
 
 
 def colour(row):
     tint = {"match": "#e8f5e9", "differs": "#fdecea"}
-    return [f"background-color: {tint[row['status_identified']]}"] * len(row)
+    return f"background-color: {tint[row['status_identified']]}"
 
 
-display(HTML('<figure class="paper-table wide"><figcaption>' + inline(numbered(
-    "Table", "Paper against reproduced: every value the paper reports, on the default and the "
-    "identified sets, with the paper-derived tolerance and, where a row differs, why "
-    "(`results/paper/comparison.csv`); rows tinted by the identified set's status.")) + "</figcaption>"
-    + shown.style.apply(colour, axis=1).set_table_styles(styles).hide(axis="index")
-    .set_uuid("comparison").to_html() + "</figure>"))  # id T_comparison: test_paper_browser.py
+table(shown, "Paper against reproduced: every value the paper reports, on the default and the "
+      "identified sets, with the paper-derived tolerance and, where a row differs, why "
+      "(`results/paper/comparison.csv`); rows tinted by the identified set's status.",
+      colour=colour, uuid="comparison",  # id T_comparison: test_paper_browser.py
+      styles=[{"selector": "td:last-child", "props": "min-width: 22em"}])
 
 
 # %% [markdown]

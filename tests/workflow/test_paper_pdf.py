@@ -53,3 +53,54 @@ def test_a_figure_taller_than_a_page_is_refused_not_split(tmp_path):
         write_pdf(page, CSS, tmp_path / "t.pdf")
     fits = page.replace("300mm", "200mm")  # with the first it exceeds a page: moved whole
     assert write_pdf(fits, CSS, tmp_path / "t.pdf") == 2  # the second figure moved whole
+
+
+def _clean(cell_html: str) -> str:
+    import html
+
+    return html.unescape(re.sub(r"<[^>]+>", "", cell_html)).strip()
+
+
+def _squash(text: str) -> str:
+    """Text without spaces and hyphens (pdfium writes a hyphen at a line's end as U+FFFE)."""
+    return re.sub(r"[\s\u00ad\ufffe-]+", "", text)
+
+
+def html_tables(page: str) -> tuple[list[str], list[str]]:
+    """(column headers, row ids: each body row's first cell) of every table of the page."""
+    headers, ids = [], []
+    for t in re.findall(r"<table.*?</table>", page, flags=re.S):
+        head = re.search(r"<thead>(.*?)</thead>", t, flags=re.S)
+        if head:
+            headers += [_clean(h) for h in re.findall(r"<th[^>]*>(.*?)</th>", head.group(1), re.S)]
+        body = re.search(r"<tbody>(.*?)</tbody>", t, flags=re.S)
+        for row in re.findall(r"<tr[^>]*>(.*?)</tr>", body.group(1) if body else "", re.S):
+            first = re.search(r"<td[^>]*>(.*?)</td>", row, flags=re.S)
+            if first:
+                ids.append(_clean(first.group(1)))
+    return [h for h in headers if h], [i for i in ids if i]
+
+
+def test_the_pdf_holds_every_table_column_and_row_id_and_nothing_off_its_pages(comparison):
+    """Every column header and row id of the HTML page's tables is in the PDF's text, and no
+    character's box lies outside its page (clipped text is still extracted: the boxes tell;
+    2,157 characters lay outside pages 3, 4 and 19 when wide tables printed in portrait)."""
+    import pypdfium2 as pdfium
+
+    headers, ids = html_tables((ROOT / "results/paper/paper.html").read_text())
+    assert len(headers) > 50 and len(ids) > 100
+    pdf = pdfium.PdfDocument(str(PDF))
+    text, outside = "", []
+    for i in range(len(pdf)):
+        page = pdf[i]
+        w, h = page.get_size()
+        tp = page.get_textpage()
+        text += tp.get_text_range()
+        boxes = [tp.get_charbox(c) for c in range(tp.count_chars())]
+        off = [b for b in boxes if b[0] < -0.5 or b[1] < -0.5 or b[2] > w + 0.5 or b[3] > h + 0.5]
+        if off:
+            outside.append((i + 1, len(off)))
+    flat = _squash(text)
+    assert outside == []
+    assert sorted({x for x in headers if _squash(x) not in flat}) == []
+    assert sorted({x for x in ids if _squash(x) not in flat}) == []
