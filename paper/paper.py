@@ -107,8 +107,9 @@ def table(df, caption, colour=None, uuid=None, styles=()):
             styled = styled.apply(lambda row: [colour(df.loc[row.name])] * len(row), axis=1)
         if uuid is not None and k == 0:
             styled = styled.set_uuid(uuid)
-        head = label if k == 0 else (f"{label.split('.')[0]}.{label.split('.')[1]} (continued: "
-                                     f"{', '.join(c for c in columns if c not in groups[0][:1])})")
+        number = re.match(r"(Table S?\d+)\.", label).group(1)
+        more = [c for c in columns if c not in print_tables.keys(df)]
+        head = label if k == 0 else f"{number} (continued): {', '.join(map(str, more))}."
         wide = " wide" if page is print_tables.LANDSCAPE else ""
         display(HTML(f'<figure class="paper-table{wide}"><figcaption>{inline(head)}'
                      f"</figcaption>{styled.to_html()}</figure>"))

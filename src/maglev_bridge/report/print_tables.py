@@ -5,8 +5,9 @@ holds every column and every row id that the HTML page holds.
 
 The widths are estimates from character counts at the print face's size (``paper/print.css``:
 a table cell 0.85 of 9 pt in portrait, 5.5 pt on a landscape page), with an average glyph
-0.6 em wide (DejaVu Sans digits and lower case are 0.55-0.64 em); a cell longer than ``WRAP``
-characters is text and wraps at its spaces, so it counts as ``WRAP``.
+0.6 em wide (DejaVu Sans digits and lower case are 0.55-0.64 em); a header counts its
+longest word (it wraps at its spaces), and a cell longer than ``WRAP`` characters is text
+that wraps too, so it counts as ``WRAP``.
 """
 
 from __future__ import annotations
@@ -49,10 +50,12 @@ def cell(value: Any) -> str:
 
 
 def _chars(df: pd.DataFrame) -> dict[str, int]:
-    """Width of each column in characters: its header or its longest cell, at most WRAP."""
+    """Width of each column in characters: the longest word of its header (a header wraps at
+    its spaces) or its longest cell, at most WRAP."""
     out = {}
     for c in df.columns:
-        longest = max([len(str(c)), *(len(cell(v).replace("<wbr>", "")) for v in df[c])])
+        head = max(len(w) for w in str(c).split()) if str(c).split() else 0
+        longest = max([head, *(len(cell(v).replace("<wbr>", "")) for v in df[c])])
         out[c] = min(longest, WRAP)
     return out
 
