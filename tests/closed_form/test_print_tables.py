@@ -13,6 +13,7 @@ def test_cells_have_four_significant_digits_and_break_only_where_marked():
     assert pt.cell(1.23456789) == "1.235" and pt.cell(744) == "744"
     assert pt.cell("rail_acc80_A") == "rail_<wbr>acc80_<wbr>A"
     assert pt.cell("results/uq") == "results/<wbr>uq"
+    assert pt.cell("see results/uq/bands.csv") == "see results/uq/bands.csv"  # wraps at spaces
 
 
 def _table(n_columns: int, text: int = 8) -> pd.DataFrame:

@@ -16,7 +16,8 @@ CSS = ROOT / "paper/print.css"
 
 def test_the_pdf_is_the_paper_with_numbered_figures_and_tables(comparison, tmp_path):
     """Rendered to PNG pages (pypdfium2): the first page holds the title, every page renders
-    to a non-blank A4 image, and the text holds the paper's figure and table numbers."""
+    to a non-blank A4 image (the first portrait; a wide table's landscape), and the text holds
+    the paper's figure and table numbers."""
     import pypdfium2 as pdfium
 
     pdf = pdfium.PdfDocument(str(PDF))
@@ -28,7 +29,8 @@ def test_the_pdf_is_the_paper_with_numbered_figures_and_tables(comparison, tmp_p
     for i in (0, len(pdf) // 2, len(pdf) - 1):
         image = pdf[i].render(scale=0.5).to_pil().convert("L")
         width, height = image.size
-        assert abs(height / width - 297 / 210) < 0.01  # A4
+        ratio = max(height, width) / min(height, width)  # A4, portrait or landscape (wide
+        assert abs(ratio - 297 / 210) < 0.01 and (i > 0 or height > width)  # tables)
         assert image.getextrema()[0] < 100  # ink on the page
         image.save(tmp_path / f"page_{i + 1}.png")
 

@@ -40,12 +40,15 @@ LANDSCAPE = Page("landscape", 297 - 2 * 10, 5.5, 2 * 2 * PT_MM * 0.75)  # figure
 
 def cell(value: Any) -> str:
     """A cell's text: a float to four significant digits (30000000.0 -> 3e+07, not
-    30000000.0000), NaN empty, anything else as written; a break opportunity (``<wbr>``)
-    after each ``_`` and ``/`` of an identifier, which prints nothing."""
+    30000000.0000), NaN empty, anything else as written; in an identifier (no space: text
+    wraps at its spaces) a break opportunity (``<wbr>``, which prints nothing) after each ``_``
+    and ``/``."""
     if isinstance(value, float):
         text = "" if math.isnan(value) else f"{value:.4g}"
     else:
         text = "" if value is None else str(value)
+    if " " in text:
+        return text
     return text.replace("_", "_<wbr>").replace("/", "/<wbr>")
 
 
