@@ -202,7 +202,7 @@ def modal_track(
         raise ValueError(
             f"modal.truncation: {truncation} needs the basis' static flexibility ({needs}), "
             "which an imported basis does not carry (it needs the stiffness and mass "
-            "matrices): set modal.truncation: none"
+            "matrices): run it with truncation none (its default: residual.model_truncation)"
         )
     line = loaded_line(basis)
     x_first, step, table = shape_table(basis, line, 0, modes, magnet_length, step, load_model)
