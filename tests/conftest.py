@@ -130,13 +130,14 @@ def comparison():
     return pd.read_csv(ROOT / targets[0]).set_index("id")
 
 
+SMOKE_RESULTS = "results/runs/smoke"  # the smoke config's results folder (its key `run`)
 SMOKE_TARGETS = [
-    "results/tables/table2.csv",
-    "results/tables/modes_A.csv",
-    "results/tables/modes_B.csv",
-    "results/metrics/A_100.json",
-    "results/metrics/B_100.json",
-    "results/metrics/A_100_L7.2.json",
+    f"{SMOKE_RESULTS}/tables/table2.csv",
+    f"{SMOKE_RESULTS}/tables/modes_A.csv",
+    f"{SMOKE_RESULTS}/tables/modes_B.csv",
+    f"{SMOKE_RESULTS}/metrics/A_100.json",
+    f"{SMOKE_RESULTS}/metrics/B_100.json",
+    f"{SMOKE_RESULTS}/metrics/A_100_L7.2.json",
 ]
 SMOKE = ["--configfile", "workflow/config/smoke.yaml"]
 

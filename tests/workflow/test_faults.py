@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 from conftest import SMOKE as SMOKE_ARGS
-from conftest import SMOKE_TARGETS, scratch, snakemake_in
+from conftest import SMOKE_RESULTS, SMOKE_TARGETS, scratch, snakemake_in
 
 TARGETS, SMOKE = SMOKE_TARGETS, SMOKE_ARGS
 
@@ -32,7 +32,7 @@ def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
 def results(workdir: Path) -> dict[str, bytes]:
     return {
         p.relative_to(workdir).as_posix(): p.read_bytes()
-        for p in sorted((workdir / "results").rglob("*"))
+        for p in sorted((workdir / SMOKE_RESULTS).rglob("*"))
         if p.suffix in (".csv", ".npz", ".json") and "benchmarks" not in p.parts
     }
 
@@ -58,7 +58,7 @@ def test_killed_run_resumes_to_the_same_bytes(smoke_run, tmp_path):
         start_new_session=True,
     )
     deadline = time.monotonic() + 300
-    while not list((workdir / "results/sim").glob("*.npz")) and proc.poll() is None:
+    while not list((workdir / f"{SMOKE_RESULTS}/sim").glob("*.npz")) and proc.poll() is None:
         assert time.monotonic() < deadline, "no simulation written in 300 s"
         time.sleep(0.2)
     os.killpg(proc.pid, signal.SIGKILL)
@@ -78,12 +78,12 @@ def test_killed_run_resumes_to_the_same_bytes(smoke_run, tmp_path):
 BAD_RUNS = {
     "coupled instability": (
         "bridge: {damping: {zeta: 0.005}}\n",
-        "results/sim/A_100.npz",
+        f"{SMOKE_RESULTS}/sim/A_100.npz",
         "case A_100: the linearised coupled system is unstable",
     ),
     "histories above the memory limit": (
         "simulation: {memory_limit: 2.2e+9}\ncases: {A_1: {model: A, speed_kmh: 1.0}}\n",
-        "results/sim/A_1.npz",
+        f"{SMOKE_RESULTS}/sim/A_1.npz",
         "case A_1: its histories need 3.00 GB",  # 58 modes and 10 pseudo-modes
     ),
 }
@@ -122,11 +122,11 @@ def test_bad_config_is_refused_before_any_job(tmp_path, name):
     run = snakemake(workdir, *TARGETS, *SMOKE, "bad.yaml")
     assert run.returncode != 0
     assert message in run.stderr + run.stdout
-    assert not (workdir / "results").exists()
+    assert not (workdir / SMOKE_RESULTS).exists()
 
 
 def test_target_that_is_not_a_case_is_named(tmp_path):
     workdir = scratch(tmp_path / "target")
-    run = snakemake(workdir, "-n", "results/sim/A_99.npz", *SMOKE)
+    run = snakemake(workdir, "-n", f"{SMOKE_RESULTS}/sim/A_99.npz", *SMOKE)
     assert run.returncode != 0
     assert "'A_99' is not a configured case (config key 'cases'" in run.stderr + run.stdout

@@ -247,14 +247,15 @@ def test_an_imported_basis_keeps_its_own_truncation_beside_the_default(tmp_path,
 
 
 def test_an_edited_imported_basis_reruns_its_modes(tmp_path, bases):
-    """The basis files are inputs of rule modal: a run makes results/modal/A_ext.npz, an
-    edited modes.csv schedules that job again (and what follows), an untouched one nothing."""
+    """The basis files are inputs of rule modal: a run makes A_ext.npz (in its config file's
+    folder, results/runs/imported/), an edited modes.csv schedules that job again (and what
+    follows), an untouched one nothing."""
     from conftest import scratch, snakemake_in
 
     work = scratch(tmp_path / "work")
     mf.write_csv(work / "A_basis", bases["A"])
     overlay = _imported_config(work, "A_basis")
-    args = ["results/modal/A_ext.npz", "--configfile", str(overlay)]
+    args = ["results/runs/imported/modal/A_ext.npz", "--configfile", str(overlay)]
     done = snakemake_in(work, *args)
     assert done.returncode == 0, done.stderr[-3000:]
     planned = snakemake_in(work, "-n", *args)

@@ -54,5 +54,7 @@ def test_readme_command_runs_as_written(command, tmp_path, comparison):
         env={**os.environ, "PATH": f"{bin_dir}:{os.environ['PATH']}"},
     )  # fmt: skip
     assert run.returncode == 0, run.stderr[-3000:]
-    if "--configfile" in command:
-        assert "override" in (where / "results/tables/table1.csv").read_text()
+    if "--configfile" in command:  # another config: its own folder, the default one untouched
+        (table1,) = (where / "results/runs").glob("*/tables/table1.csv")
+        assert "override" in table1.read_text()
+        assert sorted(p.name for p in (where / "results").iterdir()) == ["runs"]

@@ -20,7 +20,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 SWEEP = "studies:\n  speed_sweep: {models: [B], speeds_kmh: [90.0, 100.0]}\n"
-TARGET = "results/studies/speed_sweep.csv"
+RESULTS = "results/runs/smoke"  # the smoke config's folder (sweep.yaml names none)
+TARGET = f"{RESULTS}/studies/speed_sweep.csv"
 pytestmark = [
     pytest.mark.skipif(
         os.environ.get("MAGLEV_SLURM") != "1", reason="set MAGLEV_SLURM=1 (CI does) to run SLURM"
@@ -66,7 +67,7 @@ def numbers(path: Path) -> dict[str, float]:
         for col, value in row.items():
             if isinstance(value, float | int):
                 out[f"{row['case']}.{col}"] = float(value)
-    for js in sorted((path / "results/metrics").glob("*.json")):
+    for js in sorted((path / RESULTS / "metrics").glob("*.json")):
         flat = pd.json_normalize(json.loads(js.read_text())).iloc[0]
         for key, value in flat.items():
             if isinstance(value, float | int) and not isinstance(value, bool):

@@ -17,14 +17,14 @@ from pathlib import Path
 
 import pytest
 
-from conftest import ROOT, SMOKE, SMOKE_TARGETS, descendants, snakemake_in
+from conftest import ROOT, SMOKE, SMOKE_RESULTS, SMOKE_TARGETS, descendants, snakemake_in
 
 TARGETS = [  # the smoke targets, Table 1, two figures, and a job below the compiled kernel only
     *SMOKE_TARGETS,
-    "results/tables/table1.csv",
-    "results/figures/fig06_modal_distribution.png",
-    "results/figures/fig07_deflections.png",
-    "results/identification/design/0.csv",
+    f"{SMOKE_RESULTS}/tables/table1.csv",
+    f"{SMOKE_RESULTS}/figures/fig06_modal_distribution.png",
+    f"{SMOKE_RESULTS}/figures/fig07_deflections.png",
+    f"{SMOKE_RESULTS}/identification/design/0.csv",
 ]
 
 
@@ -59,11 +59,13 @@ def plan(workdir: Path, *args: str) -> dict[str, dict]:
     run = snakemake_in(workdir, "--detailed-summary", *TARGETS, *SMOKE, *args)
     assert run.returncode == 0, run.stderr[-3000:]
     job_of = {}  # output -> its job's manifest
-    for manifest in (workdir / "results/provenance").rglob("*.json"):
+    for manifest in (workdir / f"{SMOKE_RESULTS}/provenance").rglob("*.json"):
         relative = str(manifest.relative_to(workdir))
         job_of[relative] = relative
         job_of |= dict.fromkeys(json.loads(manifest.read_text())["outputs"], relative)
-    rows = [line.split("\t") for line in run.stdout.splitlines() if line.startswith("results/")]
+    rows = [
+        line.split("\t") for line in run.stdout.splitlines() if line.startswith(f"{SMOKE_RESULTS}/")
+    ]
     by_manifest: dict[str, dict] = {}
     for output, _date, rule, log, inputs, _shell, _status, todo in rows:
         key = job_of.get(output) or (rule, log)  # a failed job's manifest is gone: its log
@@ -71,7 +73,7 @@ def plan(workdir: Path, *args: str) -> dict[str, dict]:
         job["outputs"].add(output)
         job["inputs"] = set(inputs.split(",")) if inputs != "-" else set()
         job["run"] |= todo != "no update"
-        if output.startswith("results/provenance/"):
+        if output.startswith(f"{SMOKE_RESULTS}/provenance/"):
             job["name"] = name(rule, output)
     return {job["name"]: job for job in by_manifest.values()}
 
@@ -189,7 +191,7 @@ def test_a_failed_job_after_a_config_change_is_rerun_not_kept(work):
     again reruns it (and fails again, naming the case) instead of keeping the metrics of zeta
     0.02 as if they were current."""
     (work / "z0.yaml").write_text("bridge: {damping: {zeta: 0.0}}\n")
-    target = "results/metrics/A_100.json"
+    target = f"{SMOKE_RESULTS}/metrics/A_100.json"
     for _ in range(2):
         run = snakemake_in(work, target, *SMOKE, "z0.yaml")
         assert run.returncode != 0
@@ -202,7 +204,7 @@ def test_a_killed_simulation_after_a_config_change_is_rerun_not_kept(work):
     next dry run schedules the simulation and its metrics again. The victim is a descendant of
     the snakemake process this test started (never a process found by name machine-wide)."""
     (work / "dt.yaml").write_text("simulation: {dt: 2.0e-4}\n")
-    target = "results/metrics/A_100.json"
+    target = f"{SMOKE_RESULTS}/metrics/A_100.json"
     cmd = [sys.executable, "-m", "snakemake", "--cores", "1", target, *SMOKE, "dt.yaml"]
     proc = subprocess.Popen(cmd, cwd=work, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline, victim = time.monotonic() + 120, None
@@ -219,13 +221,16 @@ def test_a_killed_simulation_after_a_config_change_is_rerun_not_kept(work):
 def test_a_truncated_basis_is_rebuilt_with_its_table_to_the_same_bytes(work):
     """A cut basis: its job (and so its sibling, the mode table, edited here too) reruns in the
     same run, and what reads it after that."""
-    basis, table = work / "results/modal/A.npz", work / "results/tables/modes_A.csv"
+    basis, table = (
+        work / f"{SMOKE_RESULTS}/modal/A.npz",
+        work / f"{SMOKE_RESULTS}/tables/modes_A.csv",
+    )
     data, rows = basis.read_bytes(), table.read_text()
     basis.write_bytes(data[: len(data) // 2])
     table.write_text(rows.replace("bending", "b3nding", 1))  # same size: a digest sees it
     run = snakemake_in(work, *TARGETS, *SMOKE)
     assert run.returncode == 0, run.stderr[-3000:]
-    assert "results/modal/A.npz and its job's other outputs to rebuild" in run.stderr
+    assert f"{SMOKE_RESULTS}/modal/A.npz and its job's other outputs to rebuild" in run.stderr
     assert "but rule `modal` wrote" in run.stderr
     assert basis.read_bytes() == data and table.read_text() == rows
     assert scheduled(plan(work)) == set()
@@ -233,7 +238,7 @@ def test_a_truncated_basis_is_rebuilt_with_its_table_to_the_same_bytes(work):
 
 def test_a_final_result_edited_in_place_is_rebuilt(work):
     """A metrics file with one digit changed (same size): rebuilt, not kept as current."""
-    metrics = work / "results/metrics/B_100.json"
+    metrics = work / f"{SMOKE_RESULTS}/metrics/B_100.json"
     text = metrics.read_text()
     digit = next(i for i, c in enumerate(text) if c.isdigit() and c != "9")
     metrics.write_text(text[:digit] + str(int(text[digit]) + 1) + text[digit + 1 :])
@@ -247,17 +252,20 @@ def test_an_input_changed_in_place_is_refused_naming_it(work):
     """Bytes of the basis overwritten, its size kept, and the job that reads it run alone
     (``--allowed-rules``: the check before the DAG cannot rebuild the basis): the job refuses,
     naming the file and the rule that wrote it."""
-    basis = work / "results/modal/A.npz"
+    basis = work / f"{SMOKE_RESULTS}/modal/A.npz"
     data = bytearray(basis.read_bytes())
     middle = len(data) // 2
     data[middle : middle + 8] = bytes(b ^ 0xFF for b in data[middle : middle + 8])
     basis.write_bytes(bytes(data))
     run = snakemake_in(
-        work, "--forcerun", "table2", "--allowed-rules", "table2", "results/tables/table2.csv",
-        *SMOKE,
+        work, "--forcerun", "table2", "--allowed-rules", "table2",
+        f"{SMOKE_RESULTS}/tables/table2.csv", *SMOKE,
     )  # fmt: skip
     assert run.returncode != 0
-    assert "results/modal/A.npz: changed after rule `modal` wrote it" in run.stdout + run.stderr
+    assert (
+        f"{SMOKE_RESULTS}/modal/A.npz: changed after rule `modal` wrote it"
+        in run.stdout + run.stderr
+    )
 
 
 @pytest.mark.parametrize("records", ["removed", "cleaned"])
@@ -268,7 +276,7 @@ def test_without_snakemakes_records_a_config_change_still_reruns(work, records):
     if records == "removed":
         shutil.rmtree(work / ".snakemake")
     else:
-        manifests = list((work / "results/provenance").rglob("*.json"))
+        manifests = list((work / f"{SMOKE_RESULTS}/provenance").rglob("*.json"))
         outputs = [str(m.relative_to(work)) for m in manifests]
         outputs += [o for m in manifests for o in json.loads(m.read_text())["outputs"]]
         run = snakemake_in(work, "--cleanup-metadata", *outputs, *SMOKE)
@@ -278,7 +286,7 @@ def test_without_snakemakes_records_a_config_change_still_reruns(work, records):
     runs = {f"{rule}[case={c}]" for c in SMOKE_CASES for rule in ("simulate", "metrics")}
     assert runs <= scheduled(plan(work, "dt.yaml"))
     (work / "z0.yaml").write_text("bridge: {damping: {zeta: 0.0}}\n")
-    run = snakemake_in(work, "results/metrics/A_100.json", *SMOKE, "z0.yaml")
+    run = snakemake_in(work, f"{SMOKE_RESULTS}/metrics/A_100.json", *SMOKE, "z0.yaml")
     assert run.returncode != 0
     assert "case A_100: the linearised coupled system is unstable" in run.stdout + run.stderr
 
@@ -298,7 +306,7 @@ def test_jobs_run_the_workflows_own_code_not_the_installed_package(work):
     """The copy's ``src/`` edited (a 2nd-order low-pass instead of the 4th): the rerun metrics
     are those of the edited code. Every job imports the copy's package, although this test's
     interpreter has the checkout's installed (the jobs inherit the Snakefile's PYTHONPATH)."""
-    metrics = work / "results/metrics/A_100.json"
+    metrics = work / f"{SMOKE_RESULTS}/metrics/A_100.json"
     before = json.loads(metrics.read_text())["bridge_acc20_max"]
     signals = work / "src/maglev_bridge/analysis/signals.py"
     text = signals.read_text()

@@ -13,6 +13,8 @@ from pathlib import Path
 
 import pytest
 
+from conftest import SMOKE_RESULTS
+
 ROOT = Path(__file__).resolve().parents[2]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
@@ -44,13 +46,13 @@ def test_dry_run_lists_every_rule(workdir):
 
 def test_smoke_run_of_modal_rules(smoke_run):
     workdir = smoke_run
-    modes = (workdir / "results/tables/modes_A.csv").read_text().splitlines()
+    modes = (workdir / SMOKE_RESULTS / "tables/modes_A.csv").read_text().splitlines()
     assert modes[0].startswith("mode,freq_hz,kind,wavelength_m")
     assert any(",local," in line for line in modes)
-    table = (workdir / "results/tables/table2.csv").read_text().splitlines()
+    table = (workdir / SMOKE_RESULTS / "tables/table2.csv").read_text().splitlines()
     assert table[0] == "model,mode_type,mode,description,freq_hz,wavelength_m"
     assert len(table) == 1 + 3 + 3 + 6
-    assert (workdir / "results/benchmarks/modal/A.tsv").exists()
+    assert (workdir / SMOKE_RESULTS / "benchmarks/modal/A.tsv").exists()
 
 
 def test_smoke_run_of_simulate(smoke_run):
@@ -59,7 +61,7 @@ def test_smoke_run_of_simulate(smoke_run):
     from maglev_bridge.pipeline.io import load_npz
 
     workdir = smoke_run
-    r, meta = load_npz(workdir / "results/sim/A_100.npz")
+    r, meta = load_npz(workdir / SMOKE_RESULTS / "sim/A_100.npz")
     n_t = len(r["t"])
     for key in ("bridge_disp", "bridge_acc", "rail_disp", "rail_acc"):
         assert r[key].shape == (n_t,)
@@ -76,9 +78,9 @@ def test_smoke_run_of_simulate(smoke_run):
     assert meta["stability"]["stable"] is True
     assert 1.7e-3 < r["bridge_disp"].max() < 2.1e-3  # downward positive, ~1.86 mm
     assert np.abs(r["force"][:, 0] - meta["static_force"]).max() < 1e-6 * meta["static_force"]
-    assert (workdir / "results/benchmarks/simulate/A_100.tsv").exists()
-    _, truncated = load_npz(workdir / "results/sim/A_100_L7.2.npz")
-    basis, _ = load_npz(workdir / "results/modal/A.npz")
+    assert (workdir / SMOKE_RESULTS / "benchmarks/simulate/A_100.tsv").exists()
+    _, truncated = load_npz(workdir / SMOKE_RESULTS / "sim/A_100_L7.2.npz")
+    basis, _ = load_npz(workdir / SMOKE_RESULTS / "modal/A.npz")
     kept = np.array(truncated["modes"])
     local = kept[basis["kind"][kept] == "local"]
     assert len(local) == 2  # the up/down-track pair of the 7.2 m mode, nothing else local
@@ -153,8 +155,8 @@ def test_readme_study_walkthrough(tmp_path):
     assert run.returncode == 0, run.stderr[-3000:]
     import pandas as pd
 
-    table = pd.read_csv(tmp_path / "results/studies/damping.csv").set_index("case")
+    table = pd.read_csv(tmp_path / "results/runs/damping/studies/damping.csv").set_index("case")
     assert list(table.index) == ["A_100", "A_z3_100", "A_z4_100"]
     acc = table["rail_acc80_max"]
     assert acc["A_100"] > acc["A_z3_100"] > acc["A_z4_100"]  # more damping, less resonance
-    assert (tmp_path / "results/figures/study_damping.png").stat().st_size > 10_000
+    assert (tmp_path / "results/runs/damping/figures/study_damping.png").stat().st_size > 10_000

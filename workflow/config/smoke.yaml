@@ -12,3 +12,4 @@ cases:
   A_100: {model: A, speed_kmh: 100.0}
   B_100: {model: B, speed_kmh: 100.0}
   A_100_L7.2: {model: A, speed_kmh: 100.0, local_wavelengths: [7.2]}   # global modes + the 7.2 m local pair
+run: smoke

@@ -13,6 +13,7 @@ for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_threads, "1")
 
 import numpy as np
+import yaml
 
 # The package, also without install, and the workflow's own: this process imports it from src/,
 # and so does every job (a job inherits PYTHONPATH, which precedes an install of another
@@ -30,6 +31,7 @@ from maglev_bridge.pipeline.cases import variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.cases import composite_rows
 from maglev_bridge.pipeline.config import validate as validate_config
+from maglev_bridge.pipeline.folders import results_folder
 from maglev_bridge.pipeline.guards import modal_memory_mb, run_size
 from maglev_bridge.structure.residual import run_modal
 from maglev_bridge.catalogue import PAPER, STUDIES
@@ -38,6 +40,19 @@ from snakemake.iocontainers import Wildcards
 from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS
 
 validate_config(config, Path(workflow.basedir) / "workflow" / "schemas" / "config.schema.yaml")
+
+# One results folder per config (pipeline.folders): results/ for the default config, else
+# results/runs/<name>/; every path a rule reads or writes below is res(...) of it.
+_DEFAULT_CONFIG = Path(workflow.basedir) / "workflow" / "config" / "config.yaml"
+RESULTS = results_folder(
+    config, yaml.safe_load(_DEFAULT_CONFIG.read_text()),
+    [f for f in workflow.overwrite_configfiles if Path(f).resolve() != _DEFAULT_CONFIG.resolve()])
+
+
+def res(path):
+    """``path`` inside this config's results folder."""
+    return f"{RESULTS}/{path}"
+
 
 VARIANTS, CASE_TABLE = expand_studies(config)  # model variants and every case, studies included
 MODELS = list(VARIANTS)
@@ -106,7 +121,7 @@ def job_params(rule_name, **params):
 
 def manifest(rule_name, *wildcards):
     """Output ``manifest``: where a job of the rule writes its provenance."""
-    return prov.manifest_path(rule_name, {w: f"{{{w}}}" for w in wildcards})
+    return prov.manifest_path(rule_name, {w: f"{{{w}}}" for w in wildcards}, RESULTS)
 
 
 @functools.cache
@@ -158,7 +173,7 @@ def job_provenance(rule_name, wildcard_items):
         else:
             inputs[f] = {
                 "fingerprint": job_provenance(maker, items)["fingerprint"],
-                "manifest": prov.manifest_path(maker, dict(items)),
+                "manifest": prov.manifest_path(maker, dict(items), RESULTS),
             }
     params = {k: _evaluate(v, dict(wildcard_items)) for k, v in PARAMS[rule_name].items()}
     fp = prov.fingerprint(rule_name, params, {p: v["fingerprint"] for p, v in inputs.items()})
@@ -166,7 +181,7 @@ def job_provenance(rule_name, wildcard_items):
 
 
 ENV = "../envs/maglev.yaml"  # the software of every rule, for --use-conda (the venv otherwise)
-KERNEL = "results/logs/kernel/compiled.txt"  # written once the coupled loop is compiled
+KERNEL = res("logs/kernel/compiled.txt")  # written once the coupled loop is compiled
 # Inputs that order jobs but carry no data: not in a fingerprint. The kernel reruns only when its
 # code or the types of its sections change, and then so does every job after it. (Not ancient():
 # Snakemake 9 skips the own inputs of a job below a rerun job whose inputs from it are all
@@ -204,7 +219,7 @@ def study_models(study):
 def study_targets():
     """Table and figure of every study in the config (catalogue.STUDIES)."""
     return [path for study in config.get("studies", {}) for path in (
-        f"results/studies/{study}.csv", f"results/figures/{STUDIES[study].stem}.png")]
+        res(f"studies/{study}.csv"), res(f"figures/{STUDIES[study].stem}.png"))]
 
 
 def model_sections(wildcards):
@@ -240,7 +255,7 @@ def basis_modes(model):
     """Modes of a variant's basis, or MODES_BOUND while results/modal/{model}.npz is not made
     (or cannot be read)."""
     try:
-        with np.load(f"results/modal/{model}.npz") as f:
+        with np.load(res(f"modal/{model}.npz")) as f:
             return len(f["freq"])
     except Exception:  # not made yet, or unreadable: the job itself names the file
         return MODES_BOUND
@@ -264,7 +279,7 @@ def modal_mem_mb(wildcards):
 
 def case_modal(wildcards):
     """The modal basis a case runs on."""
-    return f"results/modal/{CASE_TABLE[wildcards.case]['model']}.npz"
+    return res(f"modal/{CASE_TABLE[wildcards.case]['model']}.npz")
 
 
 def figure_stems(group):
@@ -284,19 +299,19 @@ def figure(name):
     """PNG (in the Snakemake report) and PDF of figure ``name`` of the registry
     (``maglev_bridge.report.registry``), for a rule's output: **figure(rule name)."""
     stem = FIGURE_SPECS[name].stem
-    return {"png": report(f"results/figures/{stem}.png", category="Figures",
+    return {"png": report(res(f"figures/{stem}.png"), category="Figures",
                           caption="../report/figure.rst"),
-            "pdf": f"results/figures/{stem}.pdf", "manifest": manifest(name)}
+            "pdf": res(f"figures/{stem}.pdf"), "manifest": manifest(name)}
 
 
 def case_sim(model):
     """The simulation the paper shows as model A or B."""
-    return f"results/sim/{config['paper']['cases'][model]}.npz"
+    return res(f"sim/{config['paper']['cases'][model]}.npz")
 
 
 def single_mode_sims():
     """Simulations that keep one local mode each (Fig. 16), in config order."""
-    return [f"results/sim/{c}.npz" for c in config["paper"]["single_mode_cases"].values()]
+    return [res(f"sim/{c}.npz") for c in config["paper"]["single_mode_cases"].values()]
 
 
 
@@ -317,13 +332,13 @@ def comparison_inputs(wildcards):
     identified-set twins id_case_0, ... (when the config has an identified set). Neither the UQ
     nor the convergence study: the comparison is a quick target (the UQ's bands are in
     results/uq/bands.csv)."""
-    cases = {f"case_{i}": f"results/metrics/{c}.json"
+    cases = {f"case_{i}": res(f"metrics/{c}.json")
              for i, c in enumerate(comparison_cases().values())}
-    out = {"reported": "paper/reported.yaml", "modal": "results/metrics/modal.json",
-           "local": "results/metrics/local_modes.json", **cases}
+    out = {"reported": "paper/reported.yaml", "modal": res("metrics/modal.json"),
+           "local": res("metrics/local_modes.json"), **cases}
     if HAS_IDENTIFIED:
-        out["id_local"] = "results/identification/local_modes.json"
-        out |= {f"id_case_{i}": f"results/metrics/{identified_case(c)}.json"
+        out["id_local"] = res("identification/local_modes.json")
+        out |= {f"id_case_{i}": res(f"metrics/{identified_case(c)}.json")
                 for i, c in enumerate(comparison_cases().values())}
     return out
 
@@ -331,18 +346,18 @@ def comparison_inputs(wildcards):
 def final_targets():
     """Every file `snakemake` (rule all) builds."""
     return [
-        *expand("results/modal/{model}.npz", model=MODELS),
-        *expand("results/tables/modes_{model}.csv", model=list(PAPER)),
-        "results/tables/table2.csv",
-        *[f"results/figures/{stem}.{ext}" for stem in figure_stems("paper") for ext in ("png", "pdf")],
-        *expand("results/sim/{case}.npz", case=CASES),
-        *expand("results/metrics/{case}.json", case=CASES),
-        "results/tables/table1.csv",
-        "results/paper/comparison.csv",
-        "results/paper/paper.html",
-        "results/paper/paper.pdf",
-        "results/paper/quick/paper.html",
-        "results/README.md",
+        *expand(res("modal/{model}.npz"), model=MODELS),
+        *expand(res("tables/modes_{model}.csv"), model=list(PAPER)),
+        res("tables/table2.csv"),
+        *[res(f"figures/{stem}.{ext}") for stem in figure_stems("paper") for ext in ("png", "pdf")],
+        *expand(res("sim/{case}.npz"), case=CASES),
+        *expand(res("metrics/{case}.json"), case=CASES),
+        res("tables/table1.csv"),
+        res("paper/comparison.csv"),
+        res("paper/paper.html"),
+        res("paper/paper.pdf"),
+        res("paper/quick/paper.html"),
+        res("README.md"),
         *study_targets(),
         *identification_targets(),
     ]
@@ -352,14 +367,14 @@ def identification_targets():
     """The identification's files, when the config has an identification section."""
     if "identification" not in config:
         return []
-    out = ["results/identification/identified.yaml", "results/identification/fit.csv",
-           "results/studies/convergence.csv"]
+    out = [res("identification/identified.yaml"), res("identification/fit.csv"),
+           res("studies/convergence.csv")]
     if HAS_IDENTIFIED:
-        out += [f"results/figures/{stem}.png" for stem in figure_stems("identified")]
+        out += [res(f"figures/{stem}.png") for stem in figure_stems("identified")]
     if "uq" in config:
-        out += [f"results/uq/{name}.csv" for name in ("samples", "bands", "indices", "surrogates")]
+        out += [res(f"uq/{name}.csv") for name in ("samples", "bands", "indices", "surrogates")]
         if HAS_IDENTIFIED:
-            out += [f"results/figures/{stem}.png" for stem in figure_stems("uq")]
+            out += [res(f"figures/{stem}.png") for stem in figure_stems("uq")]
     return out
 
 
@@ -379,6 +394,22 @@ def refuse_target(kind, known, key):
         )
 
     return refuse
+
+
+def other_folders():
+    """A wildcard regex matching the results folder of any config but this one."""
+    if RESULTS == "results":
+        return r"results/runs/[^/]+"
+    own = re.escape(RESULTS.rsplit("/", 1)[1])
+    return rf"results(?:/runs/(?!{own}/)[^/]+)?"
+
+
+def refuse_other_folder(wildcards):
+    """Input function of rule other_results_folder: a target in the folder of another config
+    (pipeline.folders) stops the DAG, naming where this config's results go."""
+    raise ValueError(
+        f"{wildcards.folder}/{wildcards.path} is in the results folder of another config: this "
+        f"config's results go to {RESULTS}/ (ask for {RESULTS}/{wildcards.path})")
 
 
 def sampled_out(cfg):
@@ -416,10 +447,10 @@ def paper_value_inputs(wildcards):
     """The inputs of rule paper_values, the speed sweep and the identified set (if configured)."""
     out = {}
     if "speed_sweep" in config.get("studies", {}):
-        out |= {"sweep": "results/studies/speed_sweep.csv", "modal": "results/metrics/modal.json"}
+        out |= {"sweep": res("studies/speed_sweep.csv"), "modal": res("metrics/modal.json")}
     if HAS_IDENTIFIED:
-        out |= {"sim_id": f"results/sim/{identified_case(config['paper']['cases'][PAPER.track])}.npz",
-                "modes_a": "results/tables/modes_A.csv"}
+        out |= {"sim_id": res(f"sim/{identified_case(config['paper']['cases'][PAPER.track])}.npz"),
+                "modes_a": res("tables/modes_A.csv")}
     return out
 
 
@@ -434,7 +465,7 @@ def sweep_step_kmh():
 def paper_inputs(with_uq):
     """Input function of the paper rules, every result the notebook reads (it reads no other,
     pipeline.paper.render_paper), the UQ's only ``with_uq``."""
-    uq = tuple(f"results/figures/{stem}" for stem in figure_stems("uq")) + ("results/uq/",)
+    uq = tuple(res(f"figures/{stem}") for stem in figure_stems("uq")) + (res("uq/"),)
 
     def inputs(wildcards):
         out = {
@@ -443,11 +474,11 @@ def paper_inputs(with_uq):
             "template": "paper/template/offline/index.html.j2",
             "print_css": "paper/print.css",
             "comparison": rules.compare.output.csv,
-            "figures": [f"results/figures/{stem}.png" for stem in figure_stems("paper")],
-            "tables": ["results/tables/table1.csv", "results/tables/table2.csv",
-                       *expand("results/tables/modes_{model}.csv", model=list(PAPER))],
+            "figures": [res(f"figures/{stem}.png") for stem in figure_stems("paper")],
+            "tables": [res("tables/table1.csv"), res("tables/table2.csv"),
+                       *expand(res("tables/modes_{model}.csv"), model=list(PAPER))],
             "metrics": [rules.modal_summary.output.json,
-                        *(f"results/metrics/{c}.json" for c in config["paper"]["cases"].values())],
+                        *(res(f"metrics/{c}.json") for c in config["paper"]["cases"].values())],
             "sims": [case_sim(PAPER.track)],
             "local": rules.local_study.output.json,
             "studies": study_targets(),
@@ -458,12 +489,12 @@ def paper_inputs(with_uq):
             "code": code("paper", "paper/paper.py"),
         }
         if "identification" in config:
-            out["design"] = "results/identification/design.csv"
-            out["identifiability"] = "results/identification/identifiability.csv"
+            out["design"] = res("identification/design.csv")
+            out["identifiability"] = res("identification/identifiability.csv")
         if config["paper"].get("rail_ends_case"):
-            out["rail_ends"] = f"results/metrics/{config['paper']['rail_ends_case']}.json"
+            out["rail_ends"] = res(f"metrics/{config['paper']['rail_ends_case']}.json")
         if config["paper"].get("euler_cases"):
-            out["euler"] = [f"results/metrics/{c}.json"
+            out["euler"] = [res(f"metrics/{c}.json")
                             for c in config["paper"]["euler_cases"].values()]
         return out
 

@@ -6,20 +6,20 @@
 SPECTRA = {"resolution": config["metrics"]["spectrum_resolution"]}
 LOW, HIGH = config["metrics"]["lowpass"]
 SIMS = {"sim_a": case_sim(PAPER.track), "sim_b": case_sim(PAPER.no_track)}
-LOCAL = {"study_npz": "results/local/study.npz", "study_json": "results/metrics/local_modes.json"}
-LOCAL_SIM = f"results/sim/{config['paper']['local_study_case']}.npz"
+LOCAL = {"study_npz": res("local/study.npz"), "study_json": res("metrics/local_modes.json")}
+LOCAL_SIM = res(f"sim/{config['paper']['local_study_case']}.npz")
 REPORTED = "paper/reported.yaml"
 FORCE_SPECTRA = {"cutoffs": [LOW, HIGH], "band": config["metrics"]["force_bands"]["local"]}
 
 
 def identified_sims():
-    return {f"sim_{m.lower()}": f"results/sim/{identified_case(config['paper']['cases'][m])}.npz"
+    return {f"sim_{m.lower()}": res(f"sim/{identified_case(config['paper']['cases'][m])}.npz")
             for m in PAPER}
 
 
 FIGURE_RULES = {  # name -> (inputs, params)
-    "fig05": ({"npz_a": "results/modal/A.npz", "npz_b": "results/modal/B.npz"}, {}),
-    "fig06": ({"npz_a": "results/modal/A.npz", "reported": REPORTED},
+    "fig05": ({"npz_a": res("modal/A.npz"), "npz_b": res("modal/B.npz")}, {}),
+    "fig06": ({"npz_a": res("modal/A.npz"), "reported": REPORTED},
               {"f_max": config["modal"]["fig06_f_max"],
                "wavelengths": config["modal"]["fig13_wavelengths"]}),
     "fig07": (SIMS, {}),
@@ -28,7 +28,7 @@ FIGURE_RULES = {  # name -> (inputs, params)
     "fig10": (SIMS, {"cutoff": HIGH, "log_spectrum": True, **SPECTRA}),
     "fig11": (SIMS, {}),
     "fig12": (SIMS | {"reported": REPORTED}, FORCE_SPECTRA | SPECTRA),
-    "fig13": ({"npz_a": "results/modal/A.npz"},
+    "fig13": ({"npz_a": res("modal/A.npz")},
               {"wavelengths": config["modal"]["fig13_wavelengths"]}),
     "fig14": (LOCAL | {"sim_a": LOCAL_SIM}, {"wavelengths": config["paper"]["fig14_wavelengths"]}),
     "fig15": (LOCAL | {"sim_a": LOCAL_SIM}, {}),
@@ -37,7 +37,7 @@ FIGURE_RULES = {  # name -> (inputs, params)
 }
 if config["paper"].get("rail_ends_case"):
     FIGURE_RULES["fig11_rail_ends"] = (
-        {"sim_a": case_sim(PAPER.track), "sim_b": f"results/sim/{config['paper']['rail_ends_case']}.npz"},
+        {"sim_a": case_sim(PAPER.track), "sim_b": res(f"sim/{config['paper']['rail_ends_case']}.npz")},
         {})
 if HAS_IDENTIFIED:
     FIGURE_RULES |= {
@@ -46,8 +46,8 @@ if HAS_IDENTIFIED:
                              FORCE_SPECTRA | SPECTRA),
     }
 if "uq" in config:
-    FIGURE_RULES["uq_forest"] = ({"comparison": "results/paper/comparison.csv",
-                                  "bands": "results/uq/bands.csv", "reported": REPORTED}, {})
+    FIGURE_RULES["uq_forest"] = ({"comparison": res("paper/comparison.csv"),
+                                  "bands": res("uq/bands.csv"), "reported": REPORTED}, {})
 
 for _name, (_inputs, _params) in FIGURE_RULES.items():
 
@@ -63,7 +63,7 @@ for _name, (_inputs, _params) in FIGURE_RULES.items():
         params:
             **figure_params(_name, **_params),
         log:
-            f"results/logs/figures/{_name}.log",
+            res(f"logs/figures/{_name}.log"),
         conda:
             ENV
         script:

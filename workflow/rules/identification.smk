@@ -24,13 +24,13 @@ rule identification_design:
     message:
         "Identification design, batch {wildcards.batch}"
     input:
-        a="results/modal/A.npz",
-        b="results/modal/B.npz",
+        a=res("modal/A.npz"),
+        b=res("modal/B.npz"),
         reported="paper/reported.yaml",
         kernel=KERNEL,
         code=code("identification"),
     output:
-        csv="results/identification/design/{batch}.csv",
+        csv=res("identification/design/{batch}.csv"),
         manifest=manifest("identification_design", "batch"),
     params:
         **job_params("identification_design", config=sampled_out(IDENT_CONFIG),
@@ -39,9 +39,9 @@ rule identification_design:
         mem_mb=1500,
         runtime=30,
     log:
-        "results/logs/identification/design_{batch}.log",
+        res("logs/identification/design_{batch}.log"),
     benchmark:
-        "results/benchmarks/identification/design_{batch}.tsv"
+        res("benchmarks/identification/design_{batch}.tsv")
     conda:
         ENV
     script:
@@ -52,19 +52,19 @@ rule identify:
     message:
         "Identification: best design point, Nelder-Mead refinement"
     input:
-        a="results/modal/A.npz",
-        b="results/modal/B.npz",
+        a=res("modal/A.npz"),
+        b=res("modal/B.npz"),
         reported="paper/reported.yaml",
-        design=expand("results/identification/design/{batch}.csv",
+        design=expand(res("identification/design/{batch}.csv"),
                       batch=range(IDENT.get("batches", 1))),
         kernel=KERNEL,
         code=code("identification"),
     output:
-        identified="results/identification/identified.yaml",
-        design="results/identification/design.csv",
-        refinement="results/identification/refinement.csv",
-        fit="results/identification/fit.csv",
-        identifiability="results/identification/identifiability.csv",
+        identified=res("identification/identified.yaml"),
+        design=res("identification/design.csv"),
+        refinement=res("identification/refinement.csv"),
+        fit=res("identification/fit.csv"),
+        identifiability=res("identification/identifiability.csv"),
         manifest=manifest("identify"),
     params:
         **job_params("identify", config=IDENT_CONFIG, unknown_order=UNKNOWN_ORDER),
@@ -72,9 +72,9 @@ rule identify:
         mem_mb=1500,
         runtime=60,
     log:
-        "results/logs/identification/identify.log",
+        res("logs/identification/identify.log"),
     benchmark:
-        "results/benchmarks/identification/identify.tsv"
+        res("benchmarks/identification/identify.tsv")
     conda:
         ENV
     script:
@@ -84,12 +84,12 @@ rule identify:
 # The time-step / mode-count convergence study behind simulation.dt, default and identified sets.
 rule convergence:
     input:
-        a="results/modal/A.npz",
-        b="results/modal/B.npz",
+        a=res("modal/A.npz"),
+        b=res("modal/B.npz"),
         kernel=KERNEL,
         code=code("convergence"),
     output:
-        csv="results/studies/convergence.csv",
+        csv=res("studies/convergence.csv"),
         manifest=manifest("convergence"),
     params:
         **job_params("convergence", config={k: v for k, v in config.items() if k in (
@@ -98,9 +98,9 @@ rule convergence:
             f_max_check=500.0,
             unknown_order=UNKNOWN_ORDER),
     log:
-        "results/logs/convergence.log",
+        res("logs/convergence.log"),
     benchmark:
-        "results/benchmarks/convergence.tsv"
+        res("benchmarks/convergence.tsv")
     conda:
         ENV
     script:

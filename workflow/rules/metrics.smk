@@ -3,15 +3,15 @@
 
 rule metrics:
     input:
-        sim="results/sim/{case}.npz",
+        sim=res("sim/{case}.npz"),
         code=code("metrics"),
     output:
-        json="results/metrics/{case}.json",
+        json=res("metrics/{case}.json"),
         manifest=manifest("metrics", "case"),
     params:
         **job_params("metrics", metrics=config["metrics"]),
     log:
-        "results/logs/metrics/{case}.log",
+        res("logs/metrics/{case}.log"),
     conda:
         ENV
     script:
@@ -20,16 +20,16 @@ rule metrics:
 
 rule modal_summary:
     input:
-        a="results/modal/A.npz",
-        b="results/modal/B.npz",
+        a=res("modal/A.npz"),
+        b=res("modal/B.npz"),
         code=code("modal_summary"),
     output:
-        json="results/metrics/modal.json",
+        json=res("metrics/modal.json"),
         manifest=manifest("modal_summary"),
     params:
         **job_params("modal_summary", wavelengths=config["modal"]["fig13_wavelengths"]),
     log:
-        "results/logs/modal_summary.log",
+        res("logs/modal_summary.log"),
     conda:
         ENV
     script:
@@ -39,18 +39,18 @@ rule modal_summary:
 # Figs. 14-15: what the 7.2, 6.0 and 4.2 m local modes contribute to the full model-A run.
 rule local_study:
     input:
-        modal="results/modal/A.npz",
-        sim=f"results/sim/{config['paper']['local_study_case']}.npz",
+        modal=res("modal/A.npz"),
+        sim=res(f"sim/{config['paper']['local_study_case']}.npz"),
         code=code("local_study"),
     output:
-        npz="results/local/study.npz",
-        json="results/metrics/local_modes.json",
+        npz=res("local/study.npz"),
+        json=res("metrics/local_modes.json"),
         manifest=manifest("local_study"),
     params:
         **job_params("local_study", wavelengths=config["paper"]["local_wavelengths"],
                      damping=config["bridge"]["damping"], metrics=config["metrics"]),
     log:
-        "results/logs/local_study.log",
+        res("logs/local_study.log"),
     conda:
         ENV
     script:
@@ -64,19 +64,19 @@ LOCAL_ID_MODEL = (CASE_TABLE[identified_case(config["paper"]["local_study_case"]
 
 rule local_study_identified:
     input:
-        modal=f"results/modal/{LOCAL_ID_MODEL}.npz",
-        sim=lambda w: f"results/sim/{identified_case(config['paper']['local_study_case'])}.npz",
+        modal=res(f"modal/{LOCAL_ID_MODEL}.npz"),
+        sim=lambda w: res(f"sim/{identified_case(config['paper']['local_study_case'])}.npz"),
         code=code("local_study"),
     output:
-        npz="results/identification/local_study.npz",
-        json="results/identification/local_modes.json",
+        npz=res("identification/local_study.npz"),
+        json=res("identification/local_modes.json"),
         manifest=manifest("local_study_identified"),
     params:
         **job_params("local_study_identified", wavelengths=config["paper"]["local_wavelengths"],
                      damping=lambda w: variant_sections(config, VARIANTS, LOCAL_ID_MODEL)[
                          "bridge"]["damping"], metrics=config["metrics"]),
     log:
-        "results/logs/local_study_identified.log",
+        res("logs/local_study_identified.log"),
     conda:
         ENV
     script:
@@ -88,13 +88,13 @@ rule compare:
         unpack(comparison_inputs),
         code=code("compare"),
     output:
-        csv="results/paper/comparison.csv",
+        csv=res("paper/comparison.csv"),
         manifest=manifest("compare"),
     params:
         **job_params("compare", prominence=config["metrics"]["prominence"],
                      cases=list(comparison_cases())),
     log:
-        "results/logs/compare.log",
+        res("logs/compare.log"),
     conda:
         ENV
     script:
@@ -107,12 +107,12 @@ rule resolved_config:
         defaults="workflow/config/config.yaml",
         code=code("table1"),
     output:
-        yaml="results/config/resolved.yaml",
+        yaml=res("config/resolved.yaml"),
         manifest=manifest("resolved_config"),
     params:
         **job_params("resolved_config", config=config),
     log:
-        "results/logs/resolved_config.log",
+        res("logs/resolved_config.log"),
     conda:
         ENV
     script:
@@ -126,12 +126,12 @@ rule table1:
         defaults="workflow/config/config.yaml",
         code=code("table1"),
     output:
-        csv="results/tables/table1.csv",
+        csv=res("tables/table1.csv"),
         manifest=manifest("table1"),
     params:
         **job_params("table1"),
     log:
-        "results/logs/table1.log",
+        res("logs/table1.log"),
     conda:
         ENV
     script:

@@ -8,8 +8,8 @@ rule modal:
         code=code("modal"),
         imported=imported_files,
     output:
-        npz="results/modal/{model}.npz",
-        csv="results/tables/modes_{model}.csv",
+        npz=res("modal/{model}.npz"),
+        csv=res("tables/modes_{model}.csv"),
         manifest=manifest("modal", "model"),
     params:
         **job_params("modal", sections=model_sections,
@@ -18,9 +18,9 @@ rule modal:
         mem_mb=modal_mem_mb,
         runtime=5,
     log:
-        "results/logs/modal/{model}.log",
+        res("logs/modal/{model}.log"),
     benchmark:
-        "results/benchmarks/modal/{model}.tsv"
+        res("benchmarks/modal/{model}.tsv")
     conda:
         ENV
     script:
@@ -30,16 +30,16 @@ rule modal:
 # Table 2: three lowest overall modes of A and B, six local F-rail modes of A.
 rule table2:
     input:
-        a="results/modal/A.npz",
-        b="results/modal/B.npz",
+        a=res("modal/A.npz"),
+        b=res("modal/B.npz"),
         code=code("table2"),
     output:
-        csv="results/tables/table2.csv",
+        csv=res("tables/table2.csv"),
         manifest=manifest("table2"),
     params:
         **job_params("table2", wavelengths=config["modal"]["table2_wavelengths"]),
     log:
-        "results/logs/table2.log",
+        res("logs/table2.log"),
     conda:
         ENV
     script:

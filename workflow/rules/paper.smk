@@ -1,4 +1,5 @@
-# The regenerated paper: paper/paper.py (jupytext) executed against results/, exported to HTML.
+# The regenerated paper: paper/paper.py (jupytext) executed against this config's results
+# folder (RESULTS), exported to HTML.
 
 
 # The derived numbers the paper's prose quotes (results/paper/values.json).
@@ -7,7 +8,7 @@ rule paper_values:
         unpack(paper_value_inputs),
         code=code("paper_values"),
     output:
-        json="results/paper/values.json",
+        json=res("paper/values.json"),
         manifest=manifest("paper_values"),
     params:
         **job_params("paper_values", metrics={k: config["metrics"][k] for k in (
@@ -15,7 +16,7 @@ rule paper_values:
             module_pitch=config["train"]["module_pitch"],
             support_spacing=config["track"]["support_spacing"], sweep_step_kmh=sweep_step_kmh()),
     log:
-        "results/logs/paper_values.log",
+        res("logs/paper_values.log"),
     conda:
         ENV
     script:
@@ -23,10 +24,10 @@ rule paper_values:
 
 
 
-# The paper (results/paper/paper.html and its print, paper.pdf) and the quick paper without the
-# UQ (results/paper/quick/paper.html): the same notebook on the results each declares.
-for _name, _with_uq, _dir in (("paper", True, "results/paper"),
-                              ("paper_quick", False, "results/paper/quick")):
+# The paper (paper/paper.html and its print, paper.pdf) and the quick paper without the UQ
+# (paper/quick/paper.html): the same notebook on the results each declares.
+for _name, _with_uq, _dir in (("paper", True, res("paper")),
+                              ("paper_quick", False, res("paper/quick"))):
 
     rule:
         name:
@@ -40,9 +41,9 @@ for _name, _with_uq, _dir in (("paper", True, "results/paper"),
             manifest=manifest(_name),
             **({"pdf": f"{_dir}/paper.pdf"} if _with_uq else {}),
         params:
-            **job_params(_name, **identified_check()),
+            **job_params(_name, results=RESULTS, **identified_check()),
         log:
-            f"results/logs/{_name}.log",
+            res(f"logs/{_name}.log"),
         conda:
             ENV
         script:
@@ -55,12 +56,12 @@ rule outputs:
         schema="workflow/schemas/outputs.yaml",
         code=code("outputs"),
     output:
-        md="results/README.md",
+        md=res("README.md"),
         manifest=manifest("outputs"),
     params:
         **job_params("outputs"),
     log:
-        "results/logs/outputs.log",
+        res("logs/outputs.log"),
     conda:
         ENV
     script:

@@ -1,7 +1,7 @@
 # Results checked against this config and code before the DAG is built. Included last: it
 # needs every rule. Snakemake's own records (.snakemake/metadata) decide a rerun only while
 # they exist and only for what they record; here every job the targets need is compared with
-# its manifest (results/provenance/: fingerprint, size and SHA-256 of each output), so a
+# its manifest (<results folder>/provenance/: fingerprint, size and SHA-256 of each output), so a
 # result made from other values or code, one whose job left no manifest, and one that lost or
 # changed bytes is rebuilt with all its sibling outputs, with or without .snakemake/. Files
 # copied to another clone at another path keep their manifests, so nothing reruns there (their
@@ -85,12 +85,12 @@ def check_results(targets):
     its inputs get that input's mtime, contents untouched: Snakemake reruns a job whose input
     is newer than its output, and a copy, a clone or a checkout sets new mtimes on files whose
     contents are what the results were made from."""
-    digests = prov.DigestCache()
+    digests = prov.DigestCache(results=RESULTS)
     stale = {}
     for rule_name, items in requested_jobs(targets):
         wildcards = dict(items)
         made_by = workflow.get_rule(rule_name)
-        manifest_file = prov.manifest_path(rule_name, wildcards)
+        manifest_file = prov.manifest_path(rule_name, wildcards, RESULTS)
         outputs = [str(o) for o in made_by.expand_output(wildcards)[0]]
         expected = job_provenance(rule_name, items)
         why = prov.stale_job(

@@ -20,9 +20,9 @@ rule kernel:
         **job_params("kernel", sections=list(KERNEL_SECTIONS),
                      types=prov.type_signature(KERNEL_SECTIONS)),
     log:
-        "results/logs/kernel.log",
+        res("logs/kernel.log"),
     benchmark:
-        "results/benchmarks/kernel.tsv"
+        res("benchmarks/kernel.tsv")
     conda:
         ENV
     script:
@@ -37,7 +37,7 @@ rule simulate:
         kernel=KERNEL,
         code=code("simulate"),
     output:
-        npz="results/sim/{case}.npz",
+        npz=res("sim/{case}.npz"),
         manifest=manifest("simulate", "case"),
     params:
         **job_params("simulate", case=case_params, sections=case_sections),
@@ -47,9 +47,9 @@ rule simulate:
     group:
         "sims"
     log:
-        "results/logs/simulate/{case}.log",
+        res("logs/simulate/{case}.log"),
     benchmark:
-        "results/benchmarks/simulate/{case}.tsv"
+        res("benchmarks/simulate/{case}.tsv")
     conda:
         ENV
     script:

@@ -7,16 +7,16 @@ def study_rule(study):
     """(inputs, params) of a study's rule, by its kind (catalogue.KINDS)."""
     kind = STUDIES[study].kind
     if kind == "track_parameters":  # one basis per variant: the local band comes from it
-        return ({"modal": [f"results/modal/{r['variant']}.npz" for r in TRACK_ROWS],
-                 "metrics": [f"results/metrics/{r['case']}.json" for r in TRACK_ROWS]},
+        return ({"modal": [res(f"modal/{r['variant']}.npz") for r in TRACK_ROWS],
+                 "metrics": [res(f"metrics/{r['case']}.json") for r in TRACK_ROWS]},
                 {"variants": TRACK_ROWS})
     if kind == "composite":  # one basis per variant, and the reference model's
         spec, rows = config["studies"][study], composite_rows(config, study)
-        return ({"modal": [f"results/modal/{r['variant']}.npz" for r in rows],
-                 "metrics": [f"results/metrics/{r['case']}.json" for r in rows],
-                 "reference_modal": f"results/modal/{spec['reference']}.npz"},
+        return ({"modal": [res(f"modal/{r['variant']}.npz") for r in rows],
+                 "metrics": [res(f"metrics/{r['case']}.json") for r in rows],
+                 "reference_modal": res(f"modal/{spec['reference']}.npz")},
                 {"variants": rows, "physical_range": spec["physical_range"]})
-    inputs = {"metrics": expand("results/metrics/{case}.json", case=study_cases(study))}
+    inputs = {"metrics": expand(res("metrics/{case}.json"), case=study_cases(study))}
     if kind == "irregularity":
         return inputs, {}
     params = {"models": study_models(study), "train": config["train"]}
@@ -36,12 +36,12 @@ for _study, _spec in STUDIES.items():
             style=STYLE,
             code=figure_code(_spec.rule, "studies"),
         output:
-            csv=f"results/studies/{_study}.csv",
+            csv=res(f"studies/{_study}.csv"),
             **figure(_spec.rule),
         params:
             **figure_params(_spec.rule, **_params),
         log:
-            f"results/logs/studies/{_study}.log",
+            res(f"logs/studies/{_study}.log"),
         conda:
             ENV
         script:

@@ -4,8 +4,8 @@
 
 rule unknown_case:
     output:
-        "results/sim/{name}.npz",
-        "results/metrics/{name}.json",
+        res("sim/{name}.npz"),
+        res("metrics/{name}.json"),
     wildcard_constraints:
         name=_not_one_of([*CASES, "modal", "local_modes"]),
     input:
@@ -14,8 +14,18 @@ rule unknown_case:
 
 rule unknown_model:
     output:
-        "results/modal/{name}.npz",
+        res("modal/{name}.npz"),
     wildcard_constraints:
         name=_not_one_of(MODELS),
     input:
         refuse_target("model variant", MODELS, "variants"),
+
+
+rule other_results_folder:
+    output:
+        "{folder}/{path}",
+    wildcard_constraints:
+        folder=other_folders(),
+        path=r"(?!runs/).+",
+    input:
+        refuse_other_folder,

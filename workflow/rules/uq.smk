@@ -12,12 +12,12 @@ rule uq_batch:
     message:
         "UQ batch {wildcards.batch}"
     input:
-        a="results/modal/A.npz",
-        b="results/modal/B.npz",
+        a=res("modal/A.npz"),
+        b=res("modal/B.npz"),
         kernel=KERNEL,
         code=code("uq"),
     output:
-        csv="results/uq/batches/{batch}.csv",
+        csv=res("uq/batches/{batch}.csv"),
         manifest=manifest("uq_batch", "batch"),
     params:
         **job_params("uq_batch", config=UQ_CONFIG, unknown_order=UNKNOWN_ORDER),
@@ -27,9 +27,9 @@ rule uq_batch:
     group:
         "uq"
     log:
-        "results/logs/uq/batch_{batch}.log",
+        res("logs/uq/batch_{batch}.log"),
     benchmark:
-        "results/benchmarks/uq/batch_{batch}.tsv"
+        res("benchmarks/uq/batch_{batch}.tsv")
     conda:
         ENV
     script:
@@ -40,23 +40,23 @@ rule uq:
     message:
         "UQ: samples, 5-95 % bands per scenario and Sobol' indices"
     input:
-        batches=expand("results/uq/batches/{batch}.csv", batch=range(UQ.get("batches", 1))),
-        design=expand("results/identification/design/{batch}.csv",
+        batches=expand(res("uq/batches/{batch}.csv"), batch=range(UQ.get("batches", 1))),
+        design=expand(res("identification/design/{batch}.csv"),
                       batch=range(IDENT.get("batches", 1))),
         reported="paper/reported.yaml",
-        comparison="results/paper/comparison.csv",
+        comparison=res("paper/comparison.csv"),
         code=code("uq"),
     output:
-        samples="results/uq/samples.csv",
-        bands="results/uq/bands.csv",
-        indices="results/uq/indices.csv",
-        surrogates="results/uq/surrogates.csv",
+        samples=res("uq/samples.csv"),
+        bands=res("uq/bands.csv"),
+        indices=res("uq/indices.csv"),
+        surrogates=res("uq/surrogates.csv"),
         manifest=manifest("uq"),
     params:
         **job_params("uq", config=UQ_CONFIG, unknown_order=UNKNOWN_ORDER,
                      sets=uq_set_scenarios()),
     log:
-        "results/logs/uq/collect.log",
+        res("logs/uq/collect.log"),
     conda:
         ENV
     script:

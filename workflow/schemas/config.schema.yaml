@@ -53,6 +53,7 @@ $defs:
       physical_range: {type: array, items: {type: number, minimum: 0, maximum: 1.0e+13}, minItems: 2, maxItems: 2, description: "[low, high] of a physical stiffness [N/m]"}
 
 properties:
+  run: {type: string, description: "name of this config's results folder, results/runs/<run>/ (pipeline.folders); unset: results/ for the default config, else the stems of the config files given"}
   structures:
     type: object
     description: "what the trains cross, by its members (structure.bridge); x of a member from its span's start [m]"

@@ -24,12 +24,14 @@ def render_paper(
     html: str | Path,
     declared: list[str] | None = None,
     pdf: str | Path | None = None,
+    results: str = "results",
 ) -> None:
     """Execute the paper's notebook (jupytext text form) in ``root`` and export one
     self-contained HTML page titled as the paper: figures are embedded as data, code cells
     are hidden. With ``declared`` (the result files its rule declares), a first cell sets
     ``DECLARED``: the notebook then reads those files only, and shows a section only if its
-    files are there. With ``pdf``, the same page printed to it (``write_pdf``)."""
+    files are there; it reads them from the results folder ``results`` (``RESULTS``). With
+    ``pdf``, the same page printed to it (``write_pdf``)."""
     import jupytext
     import nbformat
     from nbclient import NotebookClient
@@ -37,7 +39,9 @@ def render_paper(
 
     nb = jupytext.read(source)
     if declared is not None:
-        cell = nbformat.v4.new_code_cell(f"DECLARED = {sorted(set(declared))!r}")
+        cell = nbformat.v4.new_code_cell(
+            f"DECLARED = {sorted(set(declared))!r}\nRESULTS = {results!r}"
+        )
         cell.metadata["tags"] = ["remove-input"]
         nb.cells.insert(1, cell)
     t0 = time.perf_counter()

@@ -36,7 +36,7 @@ from typing import Any
 MANIFEST_FORMAT = 1
 OWN_PARAMS = ("fingerprint", "provenance", "caption")  # what ``job_params`` adds (and a figure's
 # report caption, ``figure_params``): not the rule's own params
-MANIFESTS = "results/provenance"
+MANIFESTS = "provenance"  # inside a results folder (pipeline.folders)
 PACKAGE = "maglev_bridge"
 
 
@@ -184,12 +184,13 @@ def fingerprint(rule: str, params: Mapping[str, Any], inputs: Mapping[str, str])
     return digest({"rule": rule, "params": params, "inputs": inputs})
 
 
-def manifest_path(rule: str, wildcards: Mapping[str, str]) -> str:
-    """Where the manifest of a job of ``rule`` with ``wildcards`` lives."""
+def manifest_path(rule: str, wildcards: Mapping[str, str], results: str = "results") -> str:
+    """Where the manifest of a job of ``rule`` with ``wildcards`` lives in the results folder
+    ``results``."""
     if not wildcards:
-        return f"{MANIFESTS}/{rule}.json"
+        return f"{results}/{MANIFESTS}/{rule}.json"
     name = "_".join(f"{k}-{wildcards[k]}" for k in sorted(wildcards))
-    return f"{MANIFESTS}/{rule}/{name}.json"
+    return f"{results}/{MANIFESTS}/{rule}/{name}.json"
 
 
 # ---------------------------------------------------------------- manifests
@@ -207,12 +208,13 @@ def _read_manifest(path: Path | str) -> dict[str, Any]:
 
 def producers(provenance: Mapping[str, Any]) -> dict[str, str]:
     """Input path -> the rule that makes it, from the manifests a job's provenance expects
-    (``manifest_path``: results/provenance/<rule>.json or <rule>/<wildcards>.json)."""
+    (``manifest_path``: <results>/provenance/<rule>.json or <rule>/<wildcards>.json)."""
     out = {}
     for path, expected in provenance["inputs"].items():
         if "manifest" in expected:
-            rel = Path(expected["manifest"]).relative_to(MANIFESTS)
-            out[path] = rel.parts[0] if len(rel.parts) > 1 else rel.stem
+            parts = Path(expected["manifest"]).parts
+            at = max(i for i, part in enumerate(parts) if part == MANIFESTS)
+            out[path] = parts[at + 1] if len(parts) > at + 2 else Path(parts[at + 1]).stem
     return out
 
 
@@ -283,12 +285,12 @@ def write_manifest(
 
 class DigestCache:
     """SHA-256 of result files, remembered per (size, mtime, ctime, inode) in
-    ``results/provenance/.digests`` so that checking every output before the DAG is built
+    ``<results>/provenance/.digests`` so that checking every output before the DAG is built
     reads only what changed (ctime cannot be set back: an edit in place is always hashed
     again). A lost or unreadable cache is rebuilt; it is never a reason to trust a file."""
 
-    def __init__(self, root: Path | str = "."):
-        self.path = Path(root, MANIFESTS, ".digests")
+    def __init__(self, root: Path | str = ".", results: str = "results"):
+        self.path = Path(root, results, MANIFESTS, ".digests")
         self.root = Path(root)
         try:
             self.known: dict[str, list] = json.loads(self.path.read_text())
