@@ -20,21 +20,21 @@ first_local_mode:
     results/tables/modes_A.csv: the lowest mode with most of its kinetic energy in the F-rail is
     at 64.25 Hz; the girders' 3rd bending pair (modes 7-8, 50.92 / 51.84 Hz) carries 22-25 %
     rail energy (rail_energy_share). An Euler grillage puts that coupled pair near 58 Hz and a
-    displacement criterion calls it local (ref §7.2); Timoshenko shear, as in BEAM188, lowers it
+    displacement criterion calls it local (derivations §7.2); Timoshenko shear, as in BEAM188, lowers it
     out of the band. The unknowns do not enter the modes.
 local_band:
   sets: [default, identified]
   reason: >-
     results/metrics/modal.json: local modes below 100 Hz span 64.2-98.0 Hz. A beam on periodic
     supports has a pass band up to about the pinned-pinned frequency of one bay (~100 Hz for the
-    fitted EI/m): its short-wave end lies at 77-98 Hz (ref §10). The paper may mean that the local
+    fitted EI/m): its short-wave end lies at 77-98 Hz (derivations §10). The paper may mean that the local
     modes crowd into 55-75 Hz, which ours do.
 local_6p0:
   sets: [default, identified]
   reason: >-
     results/metrics/modal.json: the mode nearest 6.0 m has a 6.28 m wavelength at 67.42 Hz. The
     7.2 m and 4.2 m modes (66.74, 73.84 Hz) lie on one beam-on-periodic-supports dispersion curve
-    within 0.7 %; the paper's three points do not fit one curve (ref §10).
+    within 0.7 %; the paper's three points do not fit one curve (derivations §10).
 rail_acc20_A:
   sets: [default, identified]
   reason: >-
@@ -59,7 +59,7 @@ bridge_acc80_B:
     results/uq/bands.csv: the 5-95 % band over the unknowns is 0.020-0.023 m/s^2 with spread loads
     and 0.024-0.029 with point loads; both exclude the paper's 0.048; in results/identification/design.csv no sample exceeds 0.031. Model B on a
     smooth guideway has no source above 20 Hz but the magnets' passing over the girder, which
-    neither load model makes strong (ref §10).
+    neither load model makes strong (derivations §10).
 rail_acc80_A:
   sets: [default]
   reason: >-
@@ -75,8 +75,9 @@ force_55_75_A:
     neighbourhood more (fastener passing, v / 1.2 m = 23.1 Hz, and its harmonics). In
     results/uq/bands.csv the relation holds in 37.5 % of the 96 spread runs and 5.2 % of the 96
     point runs.
-    (Before the line-end fix the row matched on a 41 N peak that was the rail-end artifact;
-    issue 8 measured it, no results file of this version holds it.)
+    (Before the line-end fix the row matched on a 41 N peak that was the rail-end artifact,
+    measured by hand in the round that fixed it, CHANGELOG.md; no results file of this version
+    holds it.)
 force_high_peak_order:
   sets: [default]
   reason: >-

@@ -132,7 +132,7 @@ display(Markdown(
 # %% [markdown]
 # ## 1. Model
 #
-# **Train** (eqs. 1-2). Three vehicles of five levitation modules, contiguous: the seed's
+# **Train** (eqs. 1-2). Three vehicles of five levitation modules, contiguous: the paper's
 # *uniform load model*. Each module has the car-body share Z<sub>c</sub>, the frame pair
 # Z<sub>s</sub> and its pitch θ<sub>s</sub>, air springs at ±d<sub>s</sub> and four force points
 # (left + right magnet pairs) at spacing l<sub>s</sub>; the modules are uncoupled, so the train
@@ -150,7 +150,7 @@ display(Markdown(
 # their own inertia (modal-truncation augmentation, Dickens, Nakagawa & Wittbrodt 1997). Model A: twin box girders, six diaphragms and one merged F-rail line per track on 21
 # fasteners; the magnets act on the F-rail. Model B: the bridge alone; the magnets act on the
 # girder. How each magnet force is applied is a configuration choice (`electromagnet.load_model`):
-# spread uniformly over the magnet (the seed's *uniform load model*, the default) or as a point
+# spread uniformly over the magnet (the paper's *uniform load model*, the default) or as a point
 # force at its centre (eq. 7 as printed). Either way the same shape gives the magnet's gap and
 # its generalised load, so the coupling is reciprocal, and a magnet overlapping a free F-rail end
 # loads only the part of the rail it covers. Discrete rail-pad dashpots, when the configuration
@@ -260,7 +260,7 @@ display(Markdown(
     f"{paper('f1_model_A')} Hz fundamental with Timoshenko shear; the diaphragm's effective depth "
     f"({br['diaphragm']['depth']:g} m) sets the load sharing behind the "
     f"{paper('bridge_defl_B')} mm deflection.\n"
-    "* **Train and controller**: masses, air springs and gains of the model reference (Table 1 "
+    "* **Train and controller**: masses, air springs and gains derived in `docs/derivations.md` (Table 1 "
     f"above); the body bounce lies at the Fig. 12 peak ({paper('force_peak_1p7')} Hz). Magnets "
     f"of {tn['l_s']:g} m fill the {tn['module_pitch']:g} m module pitch, as the uniform "
     "load model implies."))
@@ -529,7 +529,7 @@ for name in cfg.get("studies", {}):
 # ## 8. What the paper leaves open
 #
 # The paper does not give how each EMS force is applied (eq. 7 as printed: a point force at the
-# magnet centre; the seed's *uniform load model*: spread over the magnet), nor rail-pad
+# magnet centre; the paper's *uniform load model*: spread over the magnet), nor rail-pad
 # damping, the Rayleigh damping, the magnet length or the observer bandwidth. Each is an
 # *unknown* of the configuration's `identification` section, with a plausible range and its
 # source. The DAG fits them to the paper's two model-A 80 Hz rows (a Latin-hypercube design per
@@ -670,8 +670,9 @@ if have("uq/bands.csv"):
                 f"`{c}`" for c in euler.values()) + ", default set, `metrics/`) against "
             "the Timoshenko models: "
             + ", ".join(f"{w} {100 * v:+.1f} %" for w, v in moves)
-            + ". An independent Euler-Bernoulli model differed from ours by 20-35 % on model "
-            "A's 80 Hz rows (issue 17); "
+            + ". An independent Euler-Bernoulli implementation (outside this repository, "
+            "reported in December 2026 with the request for these unknowns) differed from ours "
+            "by 20-35 % on model A's 80 Hz rows; "
             + ("the beam theory alone moves them by as much here, so it accounts for a "
                "difference of that size."
                if max(abs(v) for _, v in moves[:2]) >= 0.2 else

@@ -1,4 +1,4 @@
-"""Gap control on a rigid guideway: closed-loop poles against the model reference §7.4 and
+"""Gap control on a rigid guideway: closed-loop poles against derivations §7.4 and
 hand formulas, and settling back to the rated gap after a disturbance."""
 
 import numpy as np
@@ -31,13 +31,13 @@ def test_rated_current_holds_the_static_force(config, module):
     assert magnet_force(ctrl.i0, em["c0"], k_m) == pytest.approx(train.static_force, rel=1e-12)
     assert rated_current(8093.25, 0.008, force_constant(360, 0.0196)) == pytest.approx(
         25.48, abs=0.01
-    )  # per physical magnet, ref §5
+    )  # per physical magnet, derivations §5
 
 
 def test_closed_loop_poles_on_rigid_guideway(config):
-    """With ref §8's magnet pitch l_s = 0.7 m: all poles in the left half plane; body bounce
-    1.69 Hz (zeta 0.15), frame bounce and pitch 9.24 / 9.67 Hz (zeta ~0.56), observer 50 Hz
-    (zeta 0.7), the natural frequencies ref §7.4 derives."""
+    """With 0.70 m magnets (l_s of derivations §5's pole length): all poles in the left half
+    plane; body bounce 1.69 Hz (zeta 0.15), frame bounce and pitch 9.24 / 9.67 Hz (zeta ~0.56), observer 50 Hz
+    (zeta 0.7), the natural frequencies derivations §7.4 derives."""
     train, ctrl = one_module(config, l_s=0.7)
     A = state_matrix(train, ctrl)
     assert poles(A).max_real < 0
@@ -49,7 +49,7 @@ def test_closed_loop_poles_on_rigid_guideway(config):
 
 
 def test_body_bounce_is_air_spring_in_series_with_levitation(config, module):
-    """Hand formula: car body on 2 K_b in series with 4 k_lev (ref §5), frame mass neglected."""
+    """Hand formula: car body on 2 K_b in series with 4 k_lev (derivations §5), frame mass neglected."""
     train, ctrl = module
     k = 1 / (1 / (2 * config["train"]["K_b"]) + 1 / (4 * ctrl.levitation_stiffness))
     hand = np.sqrt(k / config["train"]["M_cb"]) / (2 * np.pi)
@@ -75,7 +75,7 @@ def test_frame_modes_of_the_default_set_near_10hz(config, module):
 
 
 def test_levitation_stiffness(module):
-    """k_lev = (2 F0 / c0)(k_p c0 / i0 - 1) per force point = 1.21e6 N/m (ref §7.4)."""
+    """k_lev = (2 F0 / c0)(k_p c0 / i0 - 1) per force point = 1.21e6 N/m (derivations §7.4)."""
     _, ctrl = module
     assert ctrl.levitation_stiffness == pytest.approx(1.21e6, rel=0.01)
 

@@ -69,7 +69,7 @@ def test_gap_leaving_its_limits_stops_the_run(bases, sections):
 
 def test_unstable_coupled_system_is_refused(tmp_path, config):
     """Rayleigh 0.5 % lets the observer's phase lag above 50 Hz undamp the F-rail/magnet mode
-    near 70 Hz (ref §10): the stage says so and writes nothing."""
+    near 70 Hz (derivations §10): the stage says so and writes nothing."""
     from maglev_bridge.pipeline.modal import modal_stage
     from maglev_bridge.pipeline.simulate import simulate_stage
 

@@ -1,5 +1,5 @@
 """What a magnet sees of the modes: the shape table at and beyond the line ends, the point and
-spread load models, against direct quadrature and the convolution theorem (model reference
+spread load models, against direct quadrature and the convolution theorem (derivations
 §2 (7)).
 
 The landed table (before issue 8) held magnet centres only from one step before the line start
@@ -236,7 +236,7 @@ def springs_basis():
 def test_point_force_shows_fastener_passing(springs_basis):
     """A point force on a rail over discrete springs: the deflection under the force (its
     quasi-static receptance sum_n phi_n(x)^2 / omega_n^2) is periodic in the bed spacing, so a
-    force moving at v sees fastener passing at v/s and its harmonics (model reference §2 (7)).
+    force moving at v sees fastener passing at v/s and its harmonics (derivations §2 (7)).
     The modal sum is checked against a direct static FE solve at two positions."""
     basis = springs_basis
     omega2 = (2 * np.pi * basis["freq"]) ** 2

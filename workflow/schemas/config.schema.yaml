@@ -279,7 +279,7 @@ properties:
     $defs:
       band: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1000}}
     properties:
-      lowpass: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1000}, const: [20.0, 80.0], description: "the two low-pass cut-offs of the accelerations, [low, high] [Hz]: the paper's (seed Figs. 9-10), which the result keys (outputs.yaml: *_acc20_max, *_acc80_max), the studies and the paper's rows are named for"}
+      lowpass: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1000}, const: [20.0, 80.0], description: "the two low-pass cut-offs of the accelerations, [low, high] [Hz]: the paper's (paper Figs. 9-10), which the result keys (outputs.yaml: *_acc20_max, *_acc80_max), the studies and the paper's rows are named for"}
       spectrum_resolution: {type: number, exclusiveMinimum: 0, maximum: 1, description: "zero-padded spectral line spacing [Hz]"}
       side_band_width: {type: number, exclusiveMinimum: 0, maximum: 100, description: "width of the neighbouring bands of a peak [Hz]"}
       prominence: {type: number, minimum: 1, maximum: 100, description: "height over the neighbourhood median that makes a peak distinct [-]"}

@@ -22,7 +22,7 @@ from scipy.stats import qmc
 from . import surrogate
 from .identification import Unknown
 
-INDEX_TARGET = 0.05  # half-width of the dominant total index's interval (issue 17)
+INDEX_TARGET = 0.05  # half-width of the dominant total index's interval (docs/model.md, UQ)
 
 
 def scenarios(spec: list[Unknown]) -> list[dict[str, Any]]:

@@ -10,7 +10,7 @@ downward on the track (-P^T df) and upward on the frames (B df):
     c_hat' = v_hat + h1 (G X - c_hat),   v_hat' = -E_a X'' + h2 (G X - c_hat),   s' = G X,
 
 G = [P, -E], E_a = [0, E]. The first-order state (X, X', c_hat, v_hat[, s]) gives the poles.
-With no bridge modes this is the controller on a rigid guideway (§7.4 of the model reference).
+With no bridge modes this is the controller on a rigid guideway (derivations §7.4).
 A module whose force points are all off the structure (P rows zero) is decoupled from the
 bridge and from the other modules, so its poles are those of one module on a rigid guideway:
 ``coupled_poles`` solves the modules on the structure together with the modes, and one module

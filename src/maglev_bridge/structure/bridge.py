@@ -19,11 +19,11 @@ runs from the first bed of the first span to the last bed of the last, continuou
 joints, meshed at ``track.rail_dx`` (a joint bay at the nearest whole number of elements), with
 free ends, or with ``rail_ends: continuous`` on ``approach_length`` more at each end over beds
 on rigid ground (fixed nodes), as guideways are laid.
-The paper's bridge (ref §3.2) is entry ``twin_box_25``: with the default config 382
+The paper's bridge (derivations §3.2) is entry ``twin_box_25``: with the default config 382
 elements in B and 744 in A, as the paper reports.
 
 Restraints: every girder is simply supported with torsional bearings (uz, uy, rx held at every
-bearing, ux at the first of each span), as §10 of the model reference requires. The study is
+bearing, ux at the first of each span), as derivations §10 requires. The study is
 vertical, so the F-rail line keeps only (uz, ry); with ``bridge.restrain_in_plane`` the girders
 and diaphragms keep only the out-of-plane grillage DOFs (uz, rx, ry) as well. Every member lies
 in the plane z = 0 with symmetric sections, so in-plane and out-of-plane motions decouple
@@ -204,7 +204,7 @@ def geometry_problems(
     """(key, problem) of every position of a structure entry (and, with ``track``, of its
     F-rail) that does not fit, found before any mesh is built; the key is relative to the
     entry, or ``track.<key>``. Refused: a span off the girder mesh, joints without a gap, a
-    diaphragm off its span or its girder nodes or missing on a bearing (ref §3.2: six at 5 m
+    diaphragm off its span or its girder nodes or missing on a bearing (derivations §3.2: six at 5 m
     on 25 m) or twice at one x, girder lines not ascending, transverse members with one girder
     line, a bearing off its span or its nodes,
     an output point off the structure, and for the F-rail a span with no rail bed on it (the
