@@ -36,8 +36,8 @@ def test_rated_current_holds_the_static_force(config, module):
 
 def test_closed_loop_poles_on_rigid_guideway(config):
     """With 0.70 m magnets (l_s of derivations §5's pole length): all poles in the left half
-    plane; body bounce 1.69 Hz (zeta 0.15), frame bounce and pitch 9.24 / 9.67 Hz (zeta ~0.56), observer 50 Hz
-    (zeta 0.7), the natural frequencies derivations §7.4 derives."""
+    plane; body bounce 1.69 Hz (zeta 0.15), frame bounce and pitch 9.24 / 9.67 Hz (zeta ~0.56),
+    observer 50 Hz (zeta 0.7), the natural frequencies derivations §7.4 derives."""
     train, ctrl = one_module(config, l_s=0.7)
     A = state_matrix(train, ctrl)
     assert poles(A).max_real < 0
@@ -49,7 +49,8 @@ def test_closed_loop_poles_on_rigid_guideway(config):
 
 
 def test_body_bounce_is_air_spring_in_series_with_levitation(config, module):
-    """Hand formula: car body on 2 K_b in series with 4 k_lev (derivations §5), frame mass neglected."""
+    """Hand formula: car body on 2 K_b in series with 4 k_lev (derivations §5), frame mass
+    neglected."""
     train, ctrl = module
     k = 1 / (1 / (2 * config["train"]["K_b"]) + 1 / (4 * ctrl.levitation_stiffness))
     hand = np.sqrt(k / config["train"]["M_cb"]) / (2 * np.pi)

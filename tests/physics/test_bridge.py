@@ -19,7 +19,8 @@ def test_element_counts_match_the_paper(config, model):
 
 
 def test_model_b_carries_the_track_mass_as_dead_load(config):
-    """Both models carry the same total mass (derivations §3.3): B lumps the F-rail on the girders."""
+    """Both models carry the same total mass (derivations §3.3): B lumps the F-rail on the
+    girders."""
     totals = []
     for model in "AB":
         mesh = build_mesh(config, model)

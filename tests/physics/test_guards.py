@@ -232,7 +232,8 @@ BAD = {
     "a low-pass cut-off the result keys are not named for": (
         "metrics: {lowpass: [25.0, 80.0]}",
         "config key 'metrics.lowpass': [20.0, 80.0] was expected [the two low-pass cut-offs of "
-        "the accelerations, [low, high] [Hz]: the paper's (paper Figs. 9-10), which the result keys",
+        "the accelerations, [low, high] [Hz]: the paper's (paper Figs. 9-10), which the result "
+        "keys",
     ),
     "a band reversed": (
         "metrics: {force_bands: {local: [75.0, 55.0]}}",

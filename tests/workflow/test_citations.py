@@ -27,7 +27,9 @@ def texts() -> dict[str, str]:
 
 
 TEXTS = texts()
-CITED = re.compile(r"derivations\s+(§[\d.]*\d(?:'s)?(?:\s*\(\w+\))?(?:\s*(?:/|,|-|and)\s*§[\d.]*\d)*)")
+CITED = re.compile(
+    r"derivations\s+(§[\d.]*\d(?:'s)?(?:\s*\(\w+\))?(?:\s*(?:/|,|-|and)\s*§[\d.]*\d)*)"
+)
 PAPER = re.compile(r"paper §(\w+)")
 EXTERNAL = re.compile(r"\(\d{4}\), §[\d.]+ and §[\d.]+")  # a book's own sections, with its year
 
@@ -48,7 +50,9 @@ def test_the_derivations_and_the_paper_sections_are_listed():
 
 @pytest.mark.parametrize("name", list(TEXTS))
 def test_every_citation_finds_its_target(name):
-    text = TEXTS[name].replace("derivations §N", "").replace("paper §Name", "")  # the form itself, where it is explained
+    text = (
+        TEXTS[name].replace("derivations §N", "").replace("paper §Name", "")
+    )  # the form itself, where it is explained
     if name == "tests/workflow/test_citations.py":
         return
     bad = []
