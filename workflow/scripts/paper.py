@@ -14,5 +14,12 @@ with job(sm):
         check_identified(found, sm.params.identified, sm.params.unknowns)
     declared = [str(f) for f in sm.input]  # every input file, list-valued ones flattened
     pdf = sm.output.get("pdf")  # the full paper only
-    render_paper(sm.input.source, Path.cwd(), sm.output.ipynb, sm.output.html, declared, pdf,
-                 sm.params.results)
+    render_paper(
+        sm.input.source,
+        Path.cwd(),
+        sm.output.ipynb,
+        sm.output.html,
+        declared,
+        pdf,
+        sm.params.results,
+    )

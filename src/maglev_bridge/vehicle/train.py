@@ -9,8 +9,8 @@ Delta_i = Z_c - Z_s - x_i theta_s = a_i . u, a_i = (1, -1, -x_i):
     B = [[0 0 0 0], [1 1 1 1], [x_1 .. x_4]],   f0 = (M_cb + M_sb) g / 4.
 
 The modules are uncoupled (the paper's "uniform load model", paper §LMS maglev train model:
-the car body is five discrete masses), so the train's matrices are block-diagonal copies of one module's; the code keeps them
-as one 3x3 block applied to a (n_module, 3) state.
+the car body is five discrete masses), so the train's matrices are block-diagonal copies of
+one module's; the code keeps them as one 3x3 block applied to a (n_module, 3) state.
 """
 
 from __future__ import annotations
