@@ -23,7 +23,7 @@ import yaml
 from IPython.display import HTML, Markdown, display
 
 from maglev_bridge.pipeline import io
-from maglev_bridge.report import print_tables
+from maglev_bridge.report import placeholders, print_tables
 from maglev_bridge.report.registry import FIGURES
 
 ROOT = Path.cwd()
@@ -720,8 +720,10 @@ if have("studies/composite_action.csv"):
 
 # %% tags=["remove-input"]
 shown = comparison.fillna({"unit": ""}).copy()
-shown["why it differs"] = [differences[i]["reason"] if i in differences else ""
-                           for i in shown["id"]]
+LOAD = placeholders.loader(RES)  # the reasons' numbers, from this folder's results
+shown["why it differs"] = [
+    placeholders.fill(differences[i]["reason"], LOAD, uq=have("uq/bands.csv"))
+    if i in differences else "" for i in shown["id"]]
 for col in ("rel_error", "rel_error_identified"):
     shown[col] = shown[col].map(lambda x: "" if pd.isna(x) else f"{100 * x:+.1f} %")
 if have("uq/bands.csv"):  # the band columns come from the UQ's own file

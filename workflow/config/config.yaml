@@ -131,7 +131,7 @@ simulation:
   dt_guard:                     # README "Time step and memory": a dt that breaks one of these is refused, naming simulation.dt
     period_error: 0.01          # -; assumed: Newmark period elongation (omega dt)^2/12 allowed at the highest kept mode and the observer bandwidth (Hughes 1987, sec. 9.3)
     samples_per_cutoff: 20      # -; assumed: stored samples per period of the highest low-pass cut-off (a peak is low by at most 1 - cos(pi/20) = 1.2 %)
-    convergence_error: 0.02     # -; assumed: largest Richardson estimate of the dt error of an 80 Hz peak in the convergence study (measured 1.6 % at 1.25e-4 s)
+    convergence_error: 0.02     # -; assumed: largest Richardson estimate of the dt error of an 80 Hz peak in the convergence study (rule convergence refuses a dt above it, naming simulation.dt)
 
 irregularity:                   # random guideway profile for cases with irregularity_seed (the paper has none)
   psd:                          # FRA vertical-profile PSD S = k A_v Oc^2 / (O^2 (O^2 + Oc^2)) [m^2/(rad/m)]

@@ -1,8 +1,9 @@
 # Smoke configuration for tests and CI: merged over config.yaml (snakemake --configfile).
 # Same models and cases; a lower modal cut-off and a coarser time step so every stage runs in
 # seconds. Not for results: dt = 2.5e-4 s is off by up to 6 % on 80 Hz accelerations (README).
-# It is the coarsest step the time-step guard accepts with the identified 1137 rad/s observer
-# and the identification's observer range up to 1256.6 rad/s (limit 0.346 / omega).
+# It is the coarsest step the time-step guard accepts with the top of the identification's
+# observer range (identification.unknowns.observer_omega; the guard asks
+# omega dt <= sqrt(12 simulation.dt_guard.period_error)).
 modal:
   f_max: 110.0                  # Hz; smoke only
   augmented_f_max: 200.0        # Hz; smoke only: below the 220 Hz that dt = 2.5e-4 s resolves to 1 %

@@ -445,13 +445,32 @@ def uq_set_scenarios():
 
 def paper_value_inputs(wildcards):
     """The inputs of rule paper_values, the speed sweep and the identified set (if configured)."""
-    out = {}
+    out = {"modal": res("metrics/modal.json"), "modes_a": res(f"tables/modes_{PAPER.track}.csv")}
     if "speed_sweep" in config.get("studies", {}):
-        out |= {"sweep": res("studies/speed_sweep.csv"), "modal": res("metrics/modal.json")}
+        out["sweep"] = res("studies/speed_sweep.csv")
     if HAS_IDENTIFIED:
-        out |= {"sim_id": res(f"sim/{identified_case(config['paper']['cases'][PAPER.track])}.npz"),
-                "modes_a": res("tables/modes_A.csv")}
+        out["sim_id"] = res(f"sim/{identified_case(config['paper']['cases'][PAPER.track])}.npz")
+    if "identification" in config:
+        out["design"] = res("identification/design.csv")
+    if "composite_action" in config.get("studies", {}):
+        out["composite"] = res("studies/composite_action.csv")
     return out
+
+
+def reason_files(with_uq):
+    """The results files the placeholders of paper/differences.yaml read (report.placeholders),
+    the UQ's only ``with_uq``."""
+    from maglev_bridge.report import placeholders
+
+    text = (Path(workflow.basedir) / "paper" / "differences.yaml").read_text()
+    uq = {s.path for s in placeholders.SOURCES.values() if s.uq}
+    return [res(f) for f in placeholders.files(text) if with_uq or f not in uq]
+
+
+def design_choice():
+    """The identification's categorical unknown (a column of its design), None without one."""
+    unknowns = config.get("identification", {}).get("unknowns", {})
+    return next((name for name, u in unknowns.items() if "choices" in u), None)
 
 
 def sweep_step_kmh():
@@ -488,6 +507,7 @@ def paper_inputs(with_uq):
             "values": rules.paper_values.output.json,
             "code": code("paper", "paper/paper.py"),
         }
+        out["reasons"] = reason_files(with_uq)
         if "identification" in config:
             out["design"] = res("identification/design.csv")
             out["identifiability"] = res("identification/identifiability.csv")

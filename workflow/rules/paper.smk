@@ -14,7 +14,9 @@ rule paper_values:
         **job_params("paper_values", metrics={k: config["metrics"][k] for k in (
             "lowpass", "spectrum_resolution", "acc_bands")},
             module_pitch=config["train"]["module_pitch"],
-            support_spacing=config["track"]["support_spacing"], sweep_step_kmh=sweep_step_kmh()),
+            support_spacing=config["track"]["support_spacing"], sweep_step_kmh=sweep_step_kmh(),
+            design_choice=design_choice(), physical_range=config.get("studies", {}).get(
+                "composite_action", {}).get("physical_range")),
     log:
         res("logs/paper_values.log"),
     conda:

@@ -8,5 +8,12 @@ with job(sm):
     p = sm.params
     inputs = {k: v for k, v in sm.input.items() if k != "code"}
     paper_values_stage(
-        inputs, p.metrics, p.module_pitch, p.support_spacing, p.sweep_step_kmh, sm.output.json
+        inputs,
+        p.metrics,
+        p.module_pitch,
+        p.support_spacing,
+        p.sweep_step_kmh,
+        sm.output.json,
+        p.design_choice,
+        p.physical_range,
     )

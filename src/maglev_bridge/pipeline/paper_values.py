@@ -1,5 +1,5 @@
 """Stage of rule `paper_values`: the derived numbers the paper's prose quotes that no other
-result file holds (``results/paper/values.json``), computed with the config that ran, so the
+result file holds (``paper/values.json`` of the results folder), computed with the config that ran, so the
 paper types no number of ours.
 
 * ``speed_sweep``: the speed of the largest 80 Hz F-rail acceleration and the predicted
@@ -7,7 +7,8 @@ paper types no number of ours.
   sweep step;
 * ``identified_bridge_lines``: the largest spectral lines of the identified set's model-A bridge
   acceleration after the upper low-pass, above the lower cut-off and in the local band, the
-  module-passing rate v / pitch, and the mode of model A nearest the first line.
+  module-passing rate v / pitch, and the mode of model A nearest the first line;
+* ``reasons``: the aggregates the reasons of ``paper/differences.yaml`` quote (``reason_values``).
 """
 
 from __future__ import annotations
@@ -78,6 +79,8 @@ def paper_values_stage(
     support_spacing: float,
     sweep_step_kmh: float | None,
     json: str | Path,
+    design_choice: str | None = None,
+    physical_range: list[float] | None = None,
 ) -> None:
     """``values.json`` from the inputs the config has (a study or identified set absent:
     its entry absent)."""
@@ -90,4 +93,89 @@ def paper_values_stage(
         values["identified_bridge_lines"] = bridge_lines(
             inputs["sim_id"], inputs["modes_a"], metrics_cfg, module_pitch
         )
+    values["reasons"] = reason_values(inputs, design_choice, physical_range)
     io.save_json(json, values)
+
+
+def reason_values(
+    inputs: dict[str, str], design_choice: str | None, physical_range: list[float] | None
+) -> dict[str, Any]:
+    """The aggregates the reasons of ``paper/differences.yaml`` quote
+    (``report.placeholders``: ``{values.reasons.<key>...}``), from the inputs there are."""
+    out: dict[str, Any] = {
+        "rail_coupled_pair": rail_coupled_pair(inputs["modes_a"]),
+        "dispersion": dispersion_6p0(inputs["modal"]),
+    }
+    if "design" in inputs and design_choice is not None:
+        out["design"] = design_ranges(inputs["design"], design_choice)
+    if "composite" in inputs and physical_range is not None:
+        out["composite"] = composite_ranges(inputs["composite"], physical_range)
+    return out
+
+
+def _range(values: Any) -> dict[str, float]:
+    v = np.asarray(values, dtype=float)
+    return {"min": float(v.min()), "max": float(v.max())}
+
+
+def design_ranges(design_csv: str | Path, choice: str) -> dict[str, Any]:
+    """Per value of the design's categorical unknown ``choice`` (the load model): the number of
+    stable samples and the range of every numeric column over them (the reasons' "no design
+    point reaches")."""
+    design = io.load_table(design_csv)
+    design = design[design["stable"] == 1]
+    numeric = [c for c in design.columns if c != choice and design[c].dtype.kind in "fiu"]
+    return {
+        str(value): {"n": int(len(rows)), **{c: _range(rows[c]) for c in numeric}}
+        for value, rows in design.groupby(choice)
+    }
+
+
+def composite_ranges(csv: str | Path, physical_range: list[float]) -> dict[str, Any]:
+    """The composite-action study over the physical bed stiffnesses: f1 of the rail model, its
+    difference from the reference's, the drop of the rows against uz-only beds [%], and the
+    smallest stiffness at which f1 is no longer below the reference's."""
+    table = io.load_table(csv)
+    k = table["bed_longitudinal_stiffness"]
+    inside = table[(k >= physical_range[0]) & (k <= physical_range[1])]
+    drops = {
+        c: _range(-100.0 * inside[f"{c}_rel"])
+        for c in ("bridge_defl_max", "bridge_acc80_max", "rail_acc80_max")
+    }
+    stiffer = table[table["f1_diff"] >= 0]["bed_longitudinal_stiffness"]
+    return {
+        "physical_range": [float(v) for v in physical_range],
+        "f1": _range(inside["f1"]),
+        "f1_diff": _range(inside["f1_diff"]),
+        "drop_pct": drops,
+        "a_ge_b_from": float(stiffer.min()) if len(stiffer) else None,
+    }
+
+
+def rail_coupled_pair(modes_csv: str | Path) -> dict[str, Any]:
+    """The two global modes of the rail model with the largest share of kinetic energy in the
+    F-rail (the pair a displacement criterion may call local)."""
+    modes = io.load_table(modes_csv)
+    pair = modes[modes["kind"] == "global"].nlargest(2, "rail_energy_share").sort_values("mode")
+    return {
+        "modes": [int(m) for m in pair["mode"]],
+        "freq_hz": [float(f) for f in pair["freq_hz"]],
+        "rail_share_pct": _range(100.0 * pair["rail_energy_share"]),
+        "description": str(pair["description"].iloc[0]),
+    }
+
+
+def dispersion_6p0(modal_json: str | Path) -> dict[str, float]:
+    """The curve f^2 = a + b kappa^4 (kappa = 2 pi / lambda, a beam on an elastic bed) through
+    the modes nearest 7.2 m and 4.2 m, at 6.0 m and at the wavelength of the mode nearest it,
+    and that mode's offset from it [%]."""
+    local = io.load_json(modal_json)["local"]
+    (f1, l1), (f2, l2), (f6, l6) = (
+        (local[k]["freq"], local[k]["wavelength"]) for k in ("7.2", "4.2", "6")
+    )
+    k1, k2, k6 = ((2 * np.pi / w) ** 4 for w in (l1, l2, l6))
+    b = (f2**2 - f1**2) / (k2 - k1)
+    a = f1**2 - b * k1
+    at_6 = float(np.sqrt(a + b * (2 * np.pi / 6.0) ** 4))
+    on_curve = float(np.sqrt(a + b * k6))
+    return {"at_6p0_hz": at_6, "at_mode_hz": on_curve, "mode_offset_pct": 100 * (f6 / on_curve - 1)}
