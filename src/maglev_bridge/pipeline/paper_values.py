@@ -1,6 +1,6 @@
 """Stage of rule `paper_values`: the derived numbers the paper's prose quotes that no other
-result file holds (``paper/values.json`` of the results folder), computed with the config that ran, so the
-paper types no number of ours.
+result file holds (``paper/values.json`` of the results folder), computed with the config that
+ran, so the paper types no number of ours.
 
 * ``speed_sweep``: the speed of the largest 80 Hz F-rail acceleration and the predicted
   resonance speed (``analysis.studies.resonance_speeds``, eq. 10) nearest to it, within one

@@ -5,8 +5,9 @@ drift from the run.
 A placeholder is ``{source.key.key...[:format]}``: ``source`` one of ``SOURCES`` (a file of the
 results folder), then keys into it (a JSON or YAML mapping, or a table by the index it names;
 a key may hold dots, as a case name does: the longest one that fits is taken; a list takes an
-index), then a Python format spec (one ending in " %" prints a share as a percentage). ``fill`` refuses a placeholder whose source, key or format does not resolve, naming
-it; ``placeholders`` lists them, so a rule can declare the files its text reads."""
+index), then a Python format spec (one ending in " %" prints a share as a percentage). ``fill``
+refuses a placeholder whose source, key or format does not resolve, naming it; ``files`` lists
+the files they read, so a rule can declare them."""
 
 from __future__ import annotations
 
