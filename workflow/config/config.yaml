@@ -57,7 +57,7 @@ bridge:                         # the sections and bearings of every structure's
     depth: 0.6                  # m; inferred: effective depth calibrated to the 1.87 mm load sharing (derivations §3.3)
     density: 2600.0             # kg/m^3; assumed: reinforced concrete
   supports:
-    torsion_restrained: true    # inferred: torsional bearings; free twist drops mode 2 to 7.8 Hz (derivations §10)
+    torsion_restrained: true    # inferred: torsional bearings; free twist drops mode 2 to 7.76 Hz (derivations §10)
   restrain_in_plane: true       # assumed: vertical study; planar grillage, in-plane DOFs decouple exactly
   damping:                      # Rayleigh damping of the track-bridge modes (eq. 8a); values lost
     zeta: 0.02                  # -; assumed: 2 % at both anchor frequencies (derivations §2 (8a))
@@ -84,7 +84,7 @@ track:                          # one merged F-rail line per track (paper §Moda
 modal:
   f_max: 150.0                  # Hz; inferred: cut-off above the 55-75 Hz local band and the 80 Hz filter
   truncation: augmented         # -; assumed: the modes above f_max enter as residual flexibility, the pseudo-modes below augmented_f_max with their own inertia (modal-truncation augmentation; README "Modal truncation"); `static` keeps them all quasi-static, `none` drops them
-  augmented_f_max: 400.0        # Hz; assumed: the F-rail modes to ~400 Hz that point loads drive (results/studies/convergence.csv); below the 441 Hz that dt resolves to the 1 % period error
+  augmented_f_max: 400.0        # Hz; assumed: the F-rail modes to ~400 Hz that point loads drive (results/studies/convergence.csv); below sqrt(12 period_error) / (2 pi dt), the frequency dt resolves to the 1 % period error
   local_energy_share: 0.5       # -; assumed: a mode is "local" when more than half its kinetic energy is in the F-rail
   fig06_f_max: 100.0            # Hz; published: paper Fig. 6, "modal distribution of model A within 100 Hz"
   fig13_wavelengths: [7.2, 6.0, 4.2]   # m; published: paper Fig. 13 / Table 2
@@ -226,7 +226,7 @@ identification:                 # the paper's unknowns, fitted to named reported
   refine_evaluations: 40        # -; assumed: Nelder-Mead evaluations from the best design point
   seed: 2019                    # -; assumed: seed of the design
   identified:                   # the DAG runs these as variants A_id / B_id; tests check they equal results/identification/identified.yaml
-    load_model: point           # -; identified: rule identify (spread reaches at most 0.037 / 0.41 m/s^2 in the design, results/identification/design.csv)
+    load_model: point           # -; identified: rule identify (the spread load's design maxima fall short of the fit rows: paper/differences.yaml, bridge_acc80_A, from results/identification/design.csv)
     fastener_damping: 13210.0   # N s/m; identified: rule identify, Nelder-Mead from the best of 64 design points
     zeta: 0.01647               # -; identified: rule identify
     f_anchor: 96.91             # Hz; identified: rule identify
@@ -240,7 +240,7 @@ uq:                             # bands and Sobol' indices per scenario (load mo
   batches: 4                    # -; assumed: UQ jobs (each runs its share of samples in one process)
   seed: 7                       # -; assumed: seed of the scrambled Sobol' sequence, the folds and the bootstrap
   surrogate:                    # polynomial chaos per row and scenario (maglev_bridge.analysis.surrogate)
-    max_order: 2                # -; assumed: highest total order (36 terms in 7 unknowns; 96 runs support up to 2 at 2 runs per term)
+    max_order: 2                # -; assumed: highest total order (C(7 + 2, 2) terms in 7 unknowns at order 2; the runs per scenario support up to 2 at 2 runs per term)
     bootstrap: 200              # -; assumed: refits on resampled runs for the 95 % intervals
     folds: 8                    # -; assumed: held-out folds of the validation (12 runs each)
 

@@ -6,7 +6,7 @@
 # omega dt <= sqrt(12 simulation.dt_guard.period_error)).
 modal:
   f_max: 110.0                  # Hz; smoke only
-  augmented_f_max: 200.0        # Hz; smoke only: below the 220 Hz that dt = 2.5e-4 s resolves to 1 %
+  augmented_f_max: 200.0        # Hz; smoke only: below sqrt(12 period_error) / (2 pi dt), what the smoke dt resolves to 1 %
 simulation:
   dt: 2.5e-4                    # s; smoke only
 cases:
