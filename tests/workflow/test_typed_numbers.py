@@ -7,10 +7,10 @@ import re
 
 import pytest
 import yaml
+from typed_numbers import typed
 
 from conftest import ROOT
 from maglev_bridge.report import placeholders
-from typed_numbers import typed
 
 DIFFERENCES = yaml.safe_load((ROOT / "paper/differences.yaml").read_text())
 PROSE = ["README.md", *(str(p.relative_to(ROOT)) for p in sorted((ROOT / "docs").glob("*.md")))]
