@@ -53,8 +53,8 @@ def test_every_citation_finds_its_target(name):
     text = (
         TEXTS[name].replace("derivations §N", "").replace("paper §Name", "")
     )  # the form itself, where it is explained
-    if name == "tests/workflow/test_citations.py":
-        return
+    if name in ("tests/workflow/test_citations.py", "tests/workflow/typed_numbers.py"):
+        return  # the patterns themselves
     bad = []
     for m in CITED.finditer(text):
         bad += [f"derivations §{n}" for n in re.findall(r"§([\d.]*\d)", m.group(1))
