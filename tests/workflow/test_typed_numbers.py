@@ -4,6 +4,7 @@ comments and the paper's own prose hold no number that only a result can hold (t
 prints each reason filled in from the default results."""
 
 import re
+from html import unescape
 
 import pytest
 import yaml
@@ -55,7 +56,8 @@ def test_the_scan_finds_a_typed_result():
 def test_the_rendered_paper_prints_every_reason_filled_from_the_results(comparison):
     """``comparison`` brings the default DAG up to date. Each reason's placeholders resolve on
     the default results, and the paper (its table of reasons) prints the filled text."""
-    html = re.sub(r"<[^>]+>|&[a-z]+;|\s+", " ", (ROOT / "results/paper/paper.html").read_text())
+    page = re.sub(r"<wbr>", "", (ROOT / "results/paper/paper.html").read_text())
+    html = " ".join(unescape(re.sub(r"<[^>]+>", " ", page)).split())
     load = placeholders.loader(ROOT / "results")
     for row, entry in DIFFERENCES.items():
         filled = placeholders.fill(entry["reason"], load)
