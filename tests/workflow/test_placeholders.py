@@ -16,14 +16,14 @@ def folder(tmp_path):
     (tmp_path / "uq").mkdir()
     (tmp_path / "metrics/modal.json").write_text(
         json.dumps(
-            {"f1_A": 7.00301, "local_band": [64.25, 98.04], "local": {"7.2": {"freq": 66.7}}}
+            {"f1_A": 7.12341, "local_band": [61.51, 90.49], "local": {"7.2": {"freq": 63.3}}}
         )
     )
-    (tmp_path / "metrics/A_100_L7.2.json").write_text(json.dumps({"force_local_amp": 0.2712}))
+    (tmp_path / "metrics/A_100_L7.2.json").write_text(json.dumps({"force_local_amp": 0.3456}))
     pd.DataFrame(
         [
-            {"id": "r", "scenario": "spread", "p05": 0.2147, "holds_share": 0.375},
-            {"id": "r", "scenario": "point", "p05": 0.2457, "holds_share": float("nan")},
+            {"id": "r", "scenario": "spread", "p05": 0.1111, "holds_share": 0.625},
+            {"id": "r", "scenario": "point", "p05": 0.2222, "holds_share": float("nan")},
         ]
     ).to_csv(tmp_path / "uq/bands.csv", index=False)
     return tmp_path
@@ -37,7 +37,7 @@ def test_a_placeholder_reads_its_file_through_keys_tables_and_lists(folder):
         "{bands.r.point.p05:.3f} / {bands.r.spread.holds_share:.1f %}; {bands.r.point.holds_share}"
     )
     assert ph.fill(text, load) == (
-        "f1 7.0030 Hz, band 64.2-98.0, 66.7 Hz, 0.27 N, 0.246 / 37.5 %; None"
+        "f1 7.1234 Hz, band 61.5-90.5, 63.3 Hz, 0.35 N, 0.222 / 62.5 %; None"
     )
     assert ph.fill("{bands.r.point.p05:.3f}", load, uq=False) == "(UQ not run)"
     assert ph.files(text) == ["metrics/A_100_L7.2.json", "metrics/modal.json", "uq/bands.csv"]

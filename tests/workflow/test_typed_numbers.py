@@ -8,7 +8,7 @@ from html import unescape
 
 import pytest
 import yaml
-from typed_numbers import typed
+from typed_numbers import typed, typed_lines
 
 from conftest import ROOT
 from maglev_bridge.report import placeholders
@@ -25,8 +25,7 @@ def test_a_reason_types_no_number_of_ours(row):
 
 @pytest.mark.parametrize("name", PROSE)
 def test_the_docs_type_no_number_of_ours(name):
-    bad = [(i + 1, typed(line)) for i, line in enumerate((ROOT / name).read_text().splitlines())]
-    assert [b for b in bad if b[1]] == []
+    assert typed_lines((ROOT / name).read_text()) == []
 
 
 @pytest.mark.parametrize("name", ["workflow/config/config.yaml", "workflow/config/smoke.yaml"])
@@ -50,6 +49,7 @@ def test_the_scan_finds_a_typed_result():
            "default's 0.214 (0.8 m, contiguous magnets), under the 3x criterion")  # fmt: skip
     assert typed(old) == ["0.217", "0.267", "0.263", "0.214"]
     assert typed("measured by hand in 2026: 0.263") == []
+    assert typed("## Speed (measured by hand)\n| DAG | 0.263 |\n## Next\n| 0.264 |") == ["0.264"]
     assert typed("{modal.f1_A:.4f} Hz, derivations §3.3, paper Fig. 13, eq. (7)") == []
 
 

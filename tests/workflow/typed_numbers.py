@@ -65,14 +65,22 @@ def allowed() -> frozenset[float]:
     return frozenset(abs(x) for x in out)
 
 
-def typed(text: str) -> list[str]:
-    """The numbers of ``text`` that no source but a result can hold (ranges a-b count twice)."""
+def typed_lines(text: str) -> list[tuple[int, list[str]]]:
+    """(line number, its typed numbers) of each line of ``text`` that has any: the numbers no
+    source but a result can hold (ranges a-b count twice)."""
     out, history_section = [], False
-    for line in text.splitlines():
+    for number, line in enumerate(text.splitlines(), 1):
         if line.startswith("#"):  # a heading (markdown) or a comment line opens a section
             history_section = line.startswith("## ") and HISTORY[0] in line
         if history_section or any(h in line for h in HISTORY):
             continue
         plain = NOT_A_VALUE.sub(" ", _ranges(line))
-        out += [x for x in NUMBER.findall(plain) if abs(float(x)) not in allowed()]
+        found = [x for x in NUMBER.findall(plain) if abs(float(x)) not in allowed()]
+        if found:
+            out.append((number, found))
     return out
+
+
+def typed(text: str) -> list[str]:
+    """Every typed number of ``text`` (``typed_lines``), in order."""
+    return [x for _, found in typed_lines(text) for x in found]
