@@ -39,7 +39,10 @@ def test_a_placeholder_reads_its_file_through_keys_tables_and_lists(folder):
     assert ph.fill(text, load) == (
         "f1 7.1234 Hz, band 61.5-90.5, 63.3 Hz, 0.35 N, 0.222 / 62.5 %; None"
     )
-    assert ph.fill("{bands.r.point.p05:.3f}", load, uq=False) == "(UQ not run)"
+    assert ph.fill("{bands.r.point.p05:.3f} m", load, uq=False).startswith(
+        "n/a m (n/a: a number of"
+    )
+    assert ph.fill("{modal.f1_A:.1f}", load, uq=False) == "7.1"  # no UQ placeholder: no note
     assert ph.files(text) == ["metrics/A_100_L7.2.json", "metrics/modal.json", "uq/bands.csv"]
 
 

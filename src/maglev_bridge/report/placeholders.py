@@ -90,7 +90,7 @@ def lookup(tree: Any, keys: str) -> Any:
 def fill(text: str, load: Callable[[str, str], Any], uq: bool = True) -> str:
     """``text`` with each placeholder replaced by its value, formatted; ``load(source, keys)``
     returns the loaded tree of the source the keys read (for ``metrics``, ``{case: file}``).
-    Without the UQ (``uq`` False) a placeholder of a UQ file reads "(UQ not run)"."""
+    Without the UQ (``uq`` False) a placeholder of a UQ file reads "n/a", said once at the end."""
 
     def value(m: re.Match) -> str:
         name, keys, spec = m.group(1), m.group(2), m.group(3) or ""
@@ -99,7 +99,7 @@ def fill(text: str, load: Callable[[str, str], Any], uq: bool = True) -> str:
                 f"{m.group(0)}: unknown source {name!r} (known: {', '.join(SOURCES)})"
             )
         if SOURCES[name].uq and not uq:
-            return "(UQ not run)"
+            return "n/a"
         try:
             found = lookup(load(name, keys), keys)
         except KeyError as e:
@@ -113,7 +113,10 @@ def fill(text: str, load: Callable[[str, str], Any], uq: bool = True) -> str:
                 f"{m.group(0)}: {found!r} cannot take format {spec!r} ({e})"
             ) from None
 
-    return PLACEHOLDER.sub(value, text)
+    filled = PLACEHOLDER.sub(value, text)
+    if not uq and any(SOURCES.get(n, Source("")).uq for n, _, _ in placeholders(text)):
+        filled += " (n/a: a number of the UQ, which this paper does not run; see the full paper.)"
+    return filled
 
 
 def tree(table: Any, index: tuple[str, ...]) -> dict:
