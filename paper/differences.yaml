@@ -45,8 +45,8 @@ local_6p0:
     results/metrics/modal.json: the mode nearest 6.0 m has a {modal.local.6.wavelength:.2f} m
     wavelength at {modal.local.6.freq:.2f} Hz. The curve f^2 = a + b kappa^4 of a beam on an
     elastic bed through our 7.2 m and 4.2 m modes ({modal.local.7.2.freq:.2f} and
-    {modal.local.4.2.freq:.2f} Hz) puts 6.0 m at {values.reasons.dispersion.at_6p0_hz:.2f} Hz, and our mode
-    lies {values.reasons.dispersion.mode_offset_pct:+.2f} % off that curve at its own wavelength; the
+    {modal.local.4.2.freq:.2f} Hz) puts 6.0 m at {values.reasons.dispersion.6.at_target_hz:.2f} Hz, and our mode
+    lies {values.reasons.dispersion.6.mode_offset_pct:+.2f} % off that curve at its own wavelength; the
     paper's three points do not fit one curve (derivations §10).
 rail_acc20_A:
   sets: [default, identified]

@@ -31,7 +31,7 @@ def test_the_default_config_and_an_identical_override_share_results():
 
 def test_another_config_is_named_after_its_files_or_its_run_key():
     zeta = _with(DEFAULT, "bridge.damping.zeta", 0.03)
-    assert differences(zeta, DEFAULT) == ["bridge.damping.zeta"]
+    assert [k for k, _ in differences(DEFAULT, zeta)] == ["bridge.damping.zeta"]
     assert results_folder(zeta, DEFAULT, ["/x/zeta.yaml"]) == "results/runs/zeta"
     assert (
         results_folder(zeta, DEFAULT, ["a/smoke.yaml", "b/zeta.yml"]) == "results/runs/smoke+zeta"

@@ -97,7 +97,6 @@ def test_every_module_is_in_some_rules_code_input():
     tools = {  # python -m ... or the maglev-bridge command line, not a rule
         "pipeline/benchmark.py", "pipeline/diff.py", "pipeline/cli.py", "pipeline/export.py",
         "__main__.py",
-        "pipeline/folders.py",  # the Snakefile's: it names the results folder, in every path
     }  # fmt: skip
     modules = {p.relative_to(SRC / "maglev_bridge").as_posix(): p.resolve()
                for p in (SRC / "maglev_bridge").rglob("*.py")}  # fmt: skip

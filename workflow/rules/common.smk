@@ -469,8 +469,10 @@ def reason_files(with_uq):
 
 def design_choice():
     """The identification's categorical unknown (a column of its design), None without one."""
-    unknowns = config.get("identification", {}).get("unknowns", {})
-    return next((name for name, u in unknowns.items() if "choices" in u), None)
+    from maglev_bridge.analysis.identification import unknowns
+
+    spec = unknowns(config.get("identification", {}).get("unknowns", {}))
+    return next((u.name for u in spec if u.categorical), None)
 
 
 def sweep_step_kmh():

@@ -9,7 +9,7 @@ default only by ``--config KEY=VALUE`` must name its folder (``--config run=NAME
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -22,18 +22,14 @@ class FolderError(ValueError):
     """A config whose results folder cannot be named."""
 
 
-def differences(ours: Any, default: Any, prefix: str = "") -> list[str]:
-    """Dotted keys at which ``ours`` differs from ``default`` (leaves, sorted)."""
-    if isinstance(ours, Mapping) and isinstance(default, Mapping):
-        out = []
-        for key in sorted(set(ours) | set(default), key=str):
-            where = f"{prefix}{key}"
-            if key not in ours or key not in default:
-                out.append(where)
-            else:
-                out.extend(differences(ours[key], default[key], where + "."))
-        return out
-    return [] if ours == default else [prefix.rstrip(".") or "(root)"]
+def differences(default: Any, value: Any, key: str = "") -> Iterator[tuple[str, dict[str, Any]]]:
+    """(dotted key, {default, value}) of every leaf where ``value`` differs from ``default``
+    (a key missing on one side counts as None there)."""
+    if isinstance(default, Mapping) and isinstance(value, Mapping):
+        for k in sorted(set(default) | set(value), key=str):
+            yield from differences(default.get(k), value.get(k), f"{key}.{k}" if key else str(k))
+    elif default != value:
+        yield key, {"default": default, "value": value}
 
 
 def results_folder(
@@ -44,7 +40,7 @@ def results_folder(
     ``files`` are the config files given, in order; the default file among them is skipped."""
     name = config.get("run")
     if name is None:
-        changed = differences(config, default)
+        changed = [key for key, _ in differences(default, config)]
         if not changed:
             return DEFAULT
         stems = [Path(f).stem for f in files]

@@ -104,7 +104,7 @@ def reason_values(
     (``report.placeholders``: ``{values.reasons.<key>...}``), from the inputs there are."""
     out: dict[str, Any] = {
         "rail_coupled_pair": rail_coupled_pair(inputs["modes_a"]),
-        "dispersion": dispersion_6p0(inputs["modal"]),
+        "dispersion": dispersion(inputs["modal"]),
     }
     if "design" in inputs and design_choice is not None:
         out["design"] = design_ranges(inputs["design"], design_choice)
@@ -165,17 +165,28 @@ def rail_coupled_pair(modes_csv: str | Path) -> dict[str, Any]:
     }
 
 
-def dispersion_6p0(modal_json: str | Path) -> dict[str, float]:
+def dispersion(modal_json: str | Path) -> dict[str, dict[str, float]]:
     """The curve f^2 = a + b kappa^4 (kappa = 2 pi / lambda, a beam on an elastic bed) through
-    the modes nearest 7.2 m and 4.2 m, at 6.0 m and at the wavelength of the mode nearest it,
-    and that mode's offset from it [%]."""
+    the modes nearest the longest and the shortest of the paper's wavelengths, for each one
+    between (by its label in ``modal.json``): the curve at that wavelength, at the wavelength
+    of the mode nearest it, and that mode's offset from the curve [%]."""
     local = io.load_json(modal_json)["local"]
-    (f1, l1), (f2, l2), (f6, l6) = (
-        (local[k]["freq"], local[k]["wavelength"]) for k in ("7.2", "4.2", "6")
-    )
-    k1, k2, k6 = ((2 * np.pi / w) ** 4 for w in (l1, l2, l6))
-    b = (f2**2 - f1**2) / (k2 - k1)
-    a = f1**2 - b * k1
-    at_6 = float(np.sqrt(a + b * (2 * np.pi / 6.0) ** 4))
-    on_curve = float(np.sqrt(a + b * k6))
-    return {"at_6p0_hz": at_6, "at_mode_hz": on_curve, "mode_offset_pct": 100 * (f6 / on_curve - 1)}
+    by_length = sorted(local, key=float)
+    (f_s, l_s), (f_l, l_l) = ((local[k]["freq"], local[k]["wavelength"]) for k in
+                              (by_length[0], by_length[-1]))  # fmt: skip
+    k_s, k_l = (2 * np.pi / l_s) ** 4, (2 * np.pi / l_l) ** 4
+    b = (f_s**2 - f_l**2) / (k_s - k_l)
+    a = f_l**2 - b * k_l
+
+    def curve(wavelength: float) -> float:
+        return float(np.sqrt(a + b * (2 * np.pi / wavelength) ** 4))
+
+    out = {}
+    for label in by_length[1:-1]:
+        on_mode = curve(local[label]["wavelength"])
+        out[label] = {
+            "at_target_hz": curve(float(label)),
+            "at_mode_hz": on_mode,
+            "mode_offset_pct": 100 * (local[label]["freq"] / on_mode - 1),
+        }
+    return out

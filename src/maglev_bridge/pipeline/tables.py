@@ -9,6 +9,7 @@ import pandas as pd
 from ..analysis.modal_facts import table2_rows
 from . import io
 from .config import parameter_table
+from .folders import differences
 
 
 def table2(npz_a: str | Path, npz_b: str | Path, wavelengths: list[float], csv: str | Path) -> None:
@@ -74,7 +75,7 @@ def resolved_config(config: dict, defaults_file: str | Path, out: str | Path) ->
     from .provenance import canonical
 
     defaults = yaml.safe_load(Path(defaults_file).read_text())
-    changed = dict(_differences(canonical(defaults), canonical(config)))
+    changed = dict(differences(canonical(defaults), canonical(config)))
     text = (
         "# The configuration this DAG ran: workflow/config/config.yaml merged with every\n"
         "# --configfile and --config override; `overrides` lists the leaves that differ.\n"
@@ -82,12 +83,3 @@ def resolved_config(config: dict, defaults_file: str | Path, out: str | Path) ->
     body = {"overrides": changed} | canonical(config)
     Path(out).parent.mkdir(parents=True, exist_ok=True)
     Path(out).write_text(text + yaml.safe_dump(body, sort_keys=False, width=100))
-
-
-def _differences(default: object, value: object, key: str = ""):
-    """(dotted key, {default, value}) of every leaf where ``value`` differs from ``default``."""
-    if isinstance(default, dict) and isinstance(value, dict):
-        for k in sorted(set(default) | set(value)):
-            yield from _differences(default.get(k), value.get(k), f"{key}.{k}" if key else k)
-    elif default != value:
-        yield key, {"default": default, "value": value}
