@@ -571,12 +571,11 @@ if have("identification/identified.yaml"):
         f"misfit {found['misfit']:.2f} against {found['misfit_default']:.1f} for the default set "
         "(1 = one row at the edge of its tolerance):"))
     table(fit, "The fit rows on the identified and the default sets (`identification/fit.csv`).")
-    design = pd.read_csv(RES / "identification/design.csv")
-    by_model = design.groupby("load_model")[["bridge_acc80_A", "rail_acc80_A"]].max()
+    spread = values["reasons"]["design"]["spread"]  # pipeline.paper_values.design_ranges
     display(Markdown(
         "Over the whole design, the spread load reaches at most "
-        f"{by_model.loc['spread', 'bridge_acc80_A']:.3f} m/s² (bridge) and "
-        f"{by_model.loc['spread', 'rail_acc80_A']:.2f} m/s² (F-rail) after the 80 Hz low-pass "
+        f"{spread['bridge_acc80_A']['max']:.3f} m/s² (bridge) and "
+        f"{spread['rail_acc80_A']['max']:.2f} m/s² (F-rail) after the 80 Hz low-pass "
         f"(paper {paper('bridge_acc80_A', 'rail_acc80_A')}): spreading each force over 0.7-0.8 m filters out rail-bed "
         "passing (harmonic k of v/1.2 m by sinc(π k l_s / 1.2 m)), so the paper's 80 Hz values "
         "need point forces, as eq. (7) is printed."))

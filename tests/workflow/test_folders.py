@@ -2,7 +2,6 @@
 other config's in results/runs/<name>/; an override run never changes a file of the default
 folder, and a target in another config's folder is refused, naming the one to ask for."""
 
-import os
 from pathlib import Path
 
 import pytest
@@ -74,7 +73,6 @@ def test_an_override_run_never_changes_the_default_folder(tmp_path):
         assert done.returncode == 0, done.stderr[-3000:]
     before = _files(work / "results")
     assert "tables/table1.csv" in before and "provenance/.digests" in before
-    os.utime(work / "zeta.yaml")
     done = snakemake_in(work, "results/runs/zeta/tables/table1.csv", "--configfile", "zeta.yaml")
     assert done.returncode == 0, done.stderr[-3000:]
     ours = (work / "results/runs/zeta/tables/table1.csv").read_text()

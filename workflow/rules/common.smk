@@ -510,8 +510,7 @@ def paper_inputs(with_uq):
             "code": code("paper", "paper/paper.py"),
         }
         out["reasons"] = reason_files(with_uq)
-        if "identification" in config:
-            out["design"] = res("identification/design.csv")
+        if "identification" in config:  # its design's ranges: paper_values
             out["identifiability"] = res("identification/identifiability.csv")
         if config["paper"].get("rail_ends_case"):
             out["rail_ends"] = res(f"metrics/{config['paper']['rail_ends_case']}.json")
