@@ -572,13 +572,17 @@ if have("identification/identified.yaml"):
         "(1 = one row at the edge of its tolerance):"))
     table(fit, "The fit rows on the identified and the default sets (`identification/fit.csv`).")
     spread = values["reasons"]["design"]["spread"]  # pipeline.paper_values.design_ranges
+    l_lo, l_hi = next(u["range"] for u in cfg["identification"]["unknowns"].values()
+                      if u["key"] == "train.l_s")
+    bed = cfg["track"]["support_spacing"]
     display(Markdown(
         "Over the whole design, the spread load reaches at most "
         f"{spread['bridge_acc80_A']['max']:.3f} m/s² (bridge) and "
         f"{spread['rail_acc80_A']['max']:.2f} m/s² (F-rail) after the 80 Hz low-pass "
-        f"(paper {paper('bridge_acc80_A', 'rail_acc80_A')}): spreading each force over 0.7-0.8 m filters out rail-bed "
-        "passing (harmonic k of v/1.2 m by sinc(π k l_s / 1.2 m)), so the paper's 80 Hz values "
-        "need point forces, as eq. (7) is printed."))
+        f"(paper {paper('bridge_acc80_A', 'rail_acc80_A')}): spreading each force over its "
+        f"{l_lo:g}-{l_hi:g} m magnet filters out rail-bed passing (harmonic k of v/{bed:g} m by "
+        f"sinc(π k l_s / {bed:g} m)), so the paper's 80 Hz values need point forces, as eq. (7) "
+        "is printed."))
     lines = values["identified_bridge_lines"]
     f_top, a_top = lines["top"]["freq"], lines["top"]["amplitude"]
     f_loc, a_loc = lines["local"]["freq"], lines["local"]["amplitude"]
