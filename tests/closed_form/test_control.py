@@ -140,3 +140,46 @@ def test_compiled_observer_step_follows_eq5(module, f):
         np.column_stack([np.sin(w * t[late]), np.cos(w * t[late])]), v[late], rcond=None
     )[0]
     assert complex(fitted[0], fitted[1]) == pytest.approx(exact, rel=(w * dt) ** 2 / 12 + 1e-4)
+
+
+def test_the_gap_gain_keeps_a_positive_current_over_the_gap_limits(config, module):
+    """kp's upper bound i0 / (c0 - gap_min) is where eq. (3)'s gap term reaches zero current at
+    the lowest gap a run accepts; refused just above it, accepted at it, with the reversal gap."""
+    from dataclasses import replace
+
+    from maglev_bridge.errors import ParameterError
+    from maglev_bridge.vehicle.control import check_authority, coil_current
+
+    _, ctrl = module
+    gap_min = config["simulation"]["gap_limits"][0]
+    low, high = ctrl.kp_range(gap_min)
+    assert low == pytest.approx(ctrl.i0 / ctrl.c0, rel=1e-12)
+    at = replace(ctrl, kp=high)
+    assert coil_current(gap_min, 0.0, 0.0, 0.0, at.i0, at.kp, 0.0, 0.0, 0.0, at.c0) == (
+        pytest.approx(0.0, abs=1e-12 * at.i0)
+    )
+    check_authority(at, gap_min)  # zero current at the lowest accepted gap: allowed
+    check_authority(ctrl, gap_min)  # the default gains
+    over = replace(ctrl, kp=high * (1 + 1e-9))
+    with pytest.raises(ParameterError, match=r"reverses the coil current at a gap of 2 mm"):
+        check_authority(over, gap_min)
+    stiff = replace(ctrl, kp=1.0e6)
+    reversal = ctrl.c0 - ctrl.i0 / 1.0e6
+    with pytest.raises(ParameterError, match=rf"gap of {reversal * 1e3:.3g} mm") as e:
+        check_authority(stiff, gap_min)
+    assert e.value.key == "controller.kp"
+    assert ctrl.kp_range(ctrl.c0)[1] == float("inf")  # c0 at gap_min: refused on its own key
+
+
+def test_the_linear_poles_give_no_upper_bound_on_the_gap_gain(config, module):
+    """derivations §7.4: on a rigid guideway the poles stay stable as kp grows (here 240x the
+    default, 1e6 A/m), only less damped: the upper bound is the magnet law's, not the poles'."""
+    from dataclasses import replace
+
+    from maglev_bridge.interaction.stability import coupled_poles
+
+    train, ctrl = module
+    default = coupled_poles(train, ctrl)
+    stiff = coupled_poles(train, replace(ctrl, kp=1.0e6))
+    assert default.stable and stiff.stable
+    assert stiff.zeta < default.zeta

@@ -52,13 +52,21 @@ def test_iteration_limit_stops_the_run_naming_the_case(bases, sections):
         run_case(bases["A"], {"model": "A", "speed_kmh": 100.0}, one, "A_test")
 
 
-def test_a_gap_gain_too_stiff_for_the_magnet_law_names_the_controller_keys(bases, sections):
-    """kp = 1e6 A/m passes the parse (its rigid-guideway poles are stable and resolved by dt)
-    and fails where the first module meets the structure: the message names the gains."""
+def test_a_gap_gain_that_reverses_the_current_is_refused_before_the_run(bases, sections):
+    """kp = 1e6 A/m: stable rigid-guideway poles, but eq. (3) reverses the current 0.03 mm
+    below c0; the run is refused naming controller.kp before any step (without the check it
+    stops where the first module meets the structure, force iteration diverging)."""
+    from maglev_bridge.errors import ParameterError
+
     stiff = copy.deepcopy(sections)
     stiff["controller"]["kp"] = 1.0e6
-    with pytest.raises(SimulationError, match=r"controller\.kp = 1e\+06 A/m \(kp c0 / i0 = "):
+    with pytest.raises(ParameterError, match=r"1e\+06 A/m reverses the coil current") as e:
         run_case(bases["B"], {"model": "B", "speed_kmh": 100.0}, stiff, "B_stiff")
+    assert e.value.key == "controller.kp"
+    with pytest.MonkeyPatch.context() as mp:  # the run the check refuses does fail
+        mp.setattr("maglev_bridge.interaction.runner.check_authority", lambda *a: None)
+        with pytest.raises(SimulationError, match=r"force iteration did not converge"):
+            run_case(bases["B"], {"model": "B", "speed_kmh": 100.0}, stiff, "B_stiff")
 
 
 def test_gap_leaving_its_limits_stops_the_run(bases, sections):

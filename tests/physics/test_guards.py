@@ -186,6 +186,16 @@ BAD = {
         "controller: {kp: 3000.0}",
         "config key 'controller.kp': 3000.0 A/m must exceed i0/c0 = 3185 A/m",
     ),
+    "a gap gain that reverses the current inside the gap limits": (
+        "controller: {kp: 5000.0}",
+        "config key 'controller.kp': 5000 A/m reverses the coil current at a gap of 2.9 mm, "
+        "inside simulation.gap_limits (from 2 mm)",
+    ),
+    "a variant's gap gain that reverses the current": (
+        "variants: {A_kp: {base: A, controller: {kp: 1.0e+6}}}",
+        "config key 'variants.A_kp.controller.kp': 1e+06 A/m reverses the coil current at a "
+        "gap of 7.97 mm",
+    ),
     "variant with an integral gain too high": (
         "variants: {A_ki: {base: A, controller: {ki: 1.0e+5}}}",
         "config key 'variants.A_ki': the train levitates unstably on a rigid guideway",

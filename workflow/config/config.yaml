@@ -109,7 +109,7 @@ electromagnet:                  # per physical magnet; a force point is a left +
   load_model: spread            # -; inferred: paper §LMS maglev train model, "uniform load model" (paper Fig. 2c); eq. (7) as printed is `point` (derivations §2 (7))
 
 controller:                     # Shi et al. (2007) structure; gains inferred (derivations §5, §7.4)
-  kp: 4140.0                    # A/m; inferred: kp c0 / i0 = 1.30 > 1 (levitation stiffness 1.21e6 N/m per point)
+  kp: 4140.0                    # A/m; inferred: kp c0 / i0 = 1.30 > 1 (levitation stiffness 1.21e6 N/m per point), <= c0 / (c0 - gap_limits[0]) (a positive current at every accepted gap, derivations §7.4)
   kv: 16.2                      # A s/m; inferred: frame modes damped ~0.56 (derivations §7.4)
   ka: 0.02                      # A s^2/m; inferred: small acceleration feedback (derivations §8)
   ki: 0.0                       # A/(m s); inferred: integral optional, stable up to 3e4 (derivations §7.4)

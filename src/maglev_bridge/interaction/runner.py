@@ -19,7 +19,7 @@ from ..structure.classify import select_modes
 from ..structure.residual import run_modal
 from ..structure.shapes import loaded_line
 from ..structure.track import modal_track
-from ..vehicle.control import build_controller
+from ..vehicle.control import build_controller, check_authority
 from ..vehicle.train import build_train
 from . import irregularity, timestep
 from .coupling import SimulationError, simulate
@@ -173,6 +173,7 @@ def run_case(
     train = build_train(sections["train"])
     ctrl = build_controller(em, sections["controller"], train.static_force)
     sim = _simulation(case, sections, basis)
+    check_authority(ctrl, sim["gap_limits"][0])
     fastener = sections["track"]["fastener_damping"] if basis["springs"].size else 0.0
     modes = case_modes(basis, case)
     truncation = case_truncation(case, sections)

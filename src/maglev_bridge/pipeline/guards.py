@@ -17,7 +17,7 @@ from ..errors import ParameterError
 from ..interaction import timestep
 from ..interaction.stability import coupled_poles
 from ..structure.bridge import geometry_problems, line_nodes
-from ..vehicle.control import build_controller
+from ..vehicle.control import build_controller, check_authority
 from ..vehicle.train import build_train
 from .cases import case_sections, structure_length, variant_model, variant_sections
 from .config import SCHEMA, schema_messages
@@ -323,7 +323,8 @@ def run_size(
 
 
 def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
-    """Every variant's train and controller must build (a positive levitation stiffness) and
+    """Every variant's train and controller must build (a positive levitation stiffness), keep
+    a positive coil current over simulation.gap_limits (``control.check_authority``) and
     levitate stably on a rigid guideway (``stability.coupled_poles``, no bridge mode):
     unstable gains are refused before any job; the coupled check with the bridge modes
     follows in the run."""
@@ -339,6 +340,7 @@ def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list
         try:
             train = build_train(s["train"])
             ctrl = build_controller(s["electromagnet"], s["controller"], train.static_force)
+            check_authority(ctrl, config["simulation"]["gap_limits"][0])
         except ParameterError as e:  # it names its section and key
             section, _, key = e.key.partition(".")
             out.append(f"config key '{_where(config, name, section, key)}': {e.reason}")

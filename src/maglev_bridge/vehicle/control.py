@@ -91,6 +91,32 @@ class Controller:
         """k_lev = (2 F0 / c0)(k_p c0 / i0 - 1) [N/m]; positive means a stable spring."""
         return self.force_gains()["gap"]
 
+    def kp_range(self, gap_min: float) -> tuple[float, float]:
+        """(lowest, highest) gap gain [A/m]: above i0/c0 the levitation stiffness is positive;
+        up to i0/(c0 - gap_min) eq. (3)'s gap term, i = i0 - kp (c0 - c), keeps the current
+        positive down to ``gap_min``. Below the reversal gap c0 - i0/kp it would command a
+        negative current, which the magnet law (eq. 6, f ~ i^2) turns into a pull that grows as
+        the gap closes: the feedback changes sign. The rigid-guideway poles give no upper bound
+        (they stay stable as kp grows, ever less damped)."""
+        room = self.c0 - gap_min  # a rated gap at or below gap_min is refused on its own key
+        return self.i0 / self.c0, self.i0 / room if room > 0 else float("inf")
+
+
+def check_authority(ctrl: Controller, gap_min: float) -> None:
+    """Refuse a gap gain that reverses the coil current at a gap the run still accepts
+    (``gap_min``, the lower of ``simulation.gap_limits``): ``Controller.kp_range``."""
+    high = ctrl.kp_range(gap_min)[1]
+    if ctrl.kp > high:
+        reversal = ctrl.c0 - ctrl.i0 / ctrl.kp
+        raise ParameterError(
+            "controller.kp",
+            f"{ctrl.kp:g} A/m reverses the coil current at a gap of {reversal * 1e3:.3g} mm, "
+            f"inside simulation.gap_limits (from {gap_min * 1e3:g} mm): eq. (3) commands "
+            f"i = i0 - kp (c0 - c) < 0 there and the magnet law (f ~ i^2) then pulls harder as "
+            f"the gap closes (allowed range ({ctrl.i0 / ctrl.c0:.0f}, {high:.0f}] A/m with "
+            f"i0 = {ctrl.i0:.2f} A, or raise simulation.gap_limits[0] to {reversal:.3g} m)",
+        )
+
 
 def build_controller(
     electromagnet: dict[str, Any], controller: dict[str, Any], static_force: float
