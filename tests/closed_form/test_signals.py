@@ -74,3 +74,27 @@ def test_lowpass_passes_low_and_removes_high_without_phase():
 def test_lowpass_rejects_cutoff_above_nyquist():
     with pytest.raises(ValueError, match="cut-off"):
         signals.lowpass(np.zeros(10), DT, 600.0)
+
+
+def _decay(a=2.0, f=5.0, dt=1e-4, duration=1.0):
+    t = np.arange(int(round(duration / dt)) + 1) * dt
+    return t, np.exp(-a * t) * np.cos(2 * np.pi * f * t)
+
+
+def test_end_share_of_a_decaying_cosine_is_its_envelope():
+    """exp(-a t) cos(w t), peak 1 at t = 0; the window [T - P, T] starts at 8 half-periods,
+    where the cosine is 1 and falling: share exp(-a (T - P)) exactly."""
+    t, x = _decay()
+    assert signals.end_share(x, 1e-4, 0.2) == pytest.approx(np.exp(-2.0 * 0.8), rel=1e-9)
+    assert signals.end_share(x + 5e3, 1e-4, 0.2, baseline=5e3) == pytest.approx(
+        np.exp(-1.6), rel=1e-9
+    )  # about a baseline (the rated force)
+
+
+def test_end_share_at_its_window_edges():
+    t, x = _decay()
+    assert signals.end_share(x, 1e-4, 0.0) == pytest.approx(np.exp(-2.0), rel=1e-9)  # last sample
+    assert signals.end_share(x, 1e-4, 1e-6) == pytest.approx(np.exp(-2.0), rel=1e-9)
+    assert signals.end_share(x, 1e-4, 1.0) == 1.0  # the whole record
+    assert signals.end_share(x, 1e-4, 5.0) == 1.0  # longer than the record
+    assert signals.end_share(np.zeros(100), 1e-4, 0.2) == 0.0  # never left its baseline

@@ -388,3 +388,25 @@ def test_a_refused_system_says_which_pole_and_whether_it_grows(extra, says):
         assert p.stable and not p.marginal
     else:
         assert not p.stable and says in p.verdict()
+
+
+def test_a_record_cut_while_the_bridge_rings_is_flagged(config, bases, sections):
+    """The spectra assume a record that ends at rest (``signals.end_share``). Model B at
+    100 km/h: with no free vibration the bridge's share at the end is above the limit and
+    flagged; it falls as the record grows (the 7.0 and 9.5 Hz modes beat, so not as one
+    exp(-zeta omega t)); the flags list exactly the shares above metrics.ringing_limit."""
+    from maglev_bridge.analysis.metrics import run_metrics
+
+    limit = config["metrics"]["ringing_limit"]
+    shares, flags = [], []
+    for fv in (0.0, 1.0, 2.0):
+        run, meta = run_case(
+            bases["B"], {"model": "B", "speed_kmh": 100.0},
+            with_simulation(sections, free_vibration=fv), f"B_fv{fv:g}",
+        )  # fmt: skip
+        m = run_metrics(run.arrays(), meta, config["metrics"])
+        shares.append(m["bridge_acc_end_share"])
+        flags.append(m["end_share_warnings"])
+        assert flags[-1] == [k for k in ("bridge_acc_end_share", "force_end_share") if m[k] > limit]
+    assert shares[0] > shares[1] > shares[2] > 0
+    assert "bridge_acc_end_share" in flags[0]

@@ -256,6 +256,7 @@ metrics:                        # post-processing (maglev_bridge.analysis.metric
     low: [0.5, 5.0]             # Hz; published: paper Fig. 12a, the 1.7 Hz peak
     frame: [5.0, 20.0]          # Hz; published: paper Fig. 16, the ~10 Hz peak
     local: [55.0, 75.0]         # Hz; published: paper Figs. 12b and 16, the 55-75 Hz peak
+  ringing_limit: 0.05           # -; assumed: a record ending above 5 % of its peak (over the last period of its lowest band's peak) is flagged in end_share_warnings and the paper: its spectral amplitudes are those of a cut record
 
 paper:                          # which cases the regenerated paper reads
   cases: {A: A_100, B: B_100}   # published: paper §Dynamic responses, models A and B at 100 km/h

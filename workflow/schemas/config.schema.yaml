@@ -275,7 +275,7 @@ properties:
   metrics:
     type: object
     additionalProperties: false
-    required: [lowpass, spectrum_resolution, side_band_width, prominence, acc_bands, force_bands]
+    required: [lowpass, spectrum_resolution, side_band_width, prominence, acc_bands, force_bands, ringing_limit]
     $defs:
       band: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1000}}
     properties:
@@ -285,6 +285,7 @@ properties:
       prominence: {type: number, minimum: 1, maximum: 100, description: "height over the neighbourhood median that makes a peak distinct [-]"}
       acc_bands: {type: object, additionalProperties: {$ref: "#/properties/metrics/$defs/band"}, description: "named acceleration spectrum bands [Hz]"}
       force_bands: {type: object, additionalProperties: {$ref: "#/properties/metrics/$defs/band"}, description: "named force spectrum bands [Hz]"}
+      ringing_limit: {type: number, minimum: 0, maximum: 1, description: "largest share of a channel's peak left over the last period of its lowest band's peak at the record's end before the metrics and the paper warn that its spectrum is of a cut record [-]"}
 
   paper:
     type: object

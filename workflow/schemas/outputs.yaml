@@ -45,6 +45,8 @@ quantities:
   rail_acc_local_freq: [Hz, "F-rail acceleration spectrum: peak frequency in the local band"]
   rail_acc_local_amp: [m/s^2, "F-rail acceleration spectrum: peak amplitude in the local band"]
   rail_acc_local_prominence: [-, "that peak over the median of its neighbouring bands"]
+  bridge_acc_end_share: [-, "bridge acceleration: largest |value| over the record's last period of its fundamental-band peak, over its largest |value| (0: the record ends at rest, as the spectra assume)"]
+  rail_acc_end_share: [-, "F-rail acceleration: the same share at the record's end"]
   # suspension force and gap: force point 0, the rear magnet pair of the leading module (the
   # paper does not say which point its Figs. 11, 12 and 16 show), unless *_front or *_all
   force_std: [N, "standard deviation of the force of point 0 (leading module, rear pair)"]
@@ -70,6 +72,8 @@ quantities:
   force_local_freq: [Hz, "force spectrum: peak frequency in the local band (55-75 Hz)"]
   force_local_amp: [N, "force spectrum: peak amplitude in the local band"]
   force_local_prominence: [-, "that peak over the median of its neighbouring bands"]
+  force_end_share: [-, "force of point 0: largest deviation from the rated force over the record's last period of its low-band peak, over its largest deviation"]
+  end_share_warnings: [-, "the *_end_share keys above config metrics.ringing_limit: spectra of a record cut while ringing (their amplitudes hold for this record length only)"]
   # modal facts (results/metrics/modal.json)
   f1_A: [Hz, "fundamental frequency of model A"]
   f1_B: [Hz, "fundamental frequency of model B"]
@@ -201,12 +205,12 @@ files:
     bridge_acc_local_freq, bridge_acc_local_amp, bridge_acc_local_prominence, rail_defl_max,
     rail_acc20_max, rail_acc80_max, rail_acc_fundamental_freq, rail_acc_fundamental_amp,
     rail_acc_fundamental_prominence, rail_acc_local_freq, rail_acc_local_amp,
-    rail_acc_local_prominence, rail_local_defl_max, rail_local_share, force_std, gap_std,
+    rail_acc_local_prominence, bridge_acc_end_share, rail_acc_end_share, rail_local_defl_max, rail_local_share, force_std, gap_std,
     force_range, gap_range, force_std_front, gap_std_front, force_range_front, gap_range_front,
     force_std_all, gap_std_all, force_mean, gap_mean, force_rated,
     gap_rated, force_low_freq, force_low_amp, force_low_prominence, force_frame_freq,
     force_frame_amp, force_frame_prominence, force_local_freq, force_local_amp,
-    force_local_prominence]
+    force_local_prominence, force_end_share, end_share_warnings]
   results/metrics/modal.json: [f1_A, f1_B, elements_A, elements_B, first_local, local_band,
     n_local_below, band_below, global_in_55_75, local]
   results/metrics/local_modes.json: [speed, cutoff, wavelengths, modes, freq, wavelength,

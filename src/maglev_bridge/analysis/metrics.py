@@ -9,6 +9,10 @@ reads (top band edge plus the side-band width). The suspension force and gap of 
 and fluctuation statistics are those of the leading force point (module 1, magnet 1); the
 statistics over all points are given as well. A "distinct" spectral peak in a band is one whose
 height is at least ``prominence`` times the median level of the neighbouring bands.
+The spectra assume a record that ends at rest; ``*_end_share`` measures how far it is from
+that (``signals.end_share`` over the last period of the peak in the channel's lowest band),
+and ``end_share_warnings`` names those above ``ringing_limit``: their spectral amplitudes hold
+for this record length only (config simulation.free_vibration).
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from .signals import amplitude_spectrum, band_peak, lowpass
+from .signals import amplitude_spectrum, band_peak, end_share, lowpass
 
 
 def _prominence(
@@ -47,6 +51,17 @@ def spectrum_summary(
     return out
 
 
+def ringing(
+    x: np.ndarray, dt: float, freq: np.ndarray, amp: np.ndarray,
+    bands: dict[str, list[float]], baseline: float = 0.0,
+) -> float:  # fmt: skip
+    """``signals.end_share`` of ``x`` over one period of its spectrum's peak in the lowest of
+    ``bands`` (the whole record when that peak is at 0 Hz)."""
+    lowest = min(bands.values(), key=lambda b: b[0])
+    f_peak, _ = band_peak(freq, amp, (lowest[0], lowest[1]))
+    return end_share(x, dt, 1.0 / f_peak if f_peak > 0 else np.inf, baseline)
+
+
 def run_metrics(
     run: dict[str, np.ndarray], meta: dict[str, Any], cfg: dict[str, Any]
 ) -> dict[str, Any]:
@@ -72,6 +87,7 @@ def run_metrics(
             f"{line}_acc_{k}": v
             for k, v in spectrum_summary(freq, amp, cfg["acc_bands"], width).items()
         }
+        out[f"{line}_acc_end_share"] = ringing(acc, dt, freq, amp, cfg["acc_bands"])
     if "rail_disp" in run:
         local = run["rail_disp"].astype(float) - run["bridge_disp"].astype(float)
         out["rail_local_defl_max"] = float(local.max())
@@ -99,4 +115,8 @@ def run_metrics(
     out |= {
         f"force_{k}": v for k, v in spectrum_summary(freq, amp, cfg["force_bands"], width).items()
     }
+    out["force_end_share"] = ringing(force[0], dt, freq, amp, cfg["force_bands"], f0)
+    out["end_share_warnings"] = [
+        k for k in sorted(out) if k.endswith("_end_share") and out[k] > cfg["ringing_limit"]
+    ]
     return out

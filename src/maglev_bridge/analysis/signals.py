@@ -11,6 +11,8 @@
   outside the record, so the padded FFT samples its exact (DTFT) spectrum; the resolving power is
   still 1 / T. With ``f_max`` only the lines up to it are computed, by a zoom FFT (chirp-z).
 * ``band_peak``: where a spectrum peaks in a band, and how high.
+* ``end_share``: how far a record is from that assumption of ending at rest: its largest
+  deviation over a final window, over its largest deviation.
 """
 
 from __future__ import annotations
@@ -71,3 +73,16 @@ def band_peak(freq: np.ndarray, amp: np.ndarray, band: tuple[float, float]) -> t
         raise ValueError(f"no spectral line in {band} Hz")
     k = np.flatnonzero(sel)[np.argmax(amp[sel])]
     return float(freq[k]), float(amp[k])
+
+
+def end_share(x: np.ndarray, dt: float, window: float, baseline: float = 0.0) -> float:
+    """max |x - baseline| over the last ``window`` [s] (at least the last sample) over
+    max |x - baseline| over the record; 0 for a record that never leaves the baseline. For
+    x = exp(-a t) cos(w t) from its peak at t = 0, with the window starting at a multiple of
+    pi / w, this is exp(-a (T - window)) (tests/closed_form/test_signals.py)."""
+    dev = np.abs(np.asarray(x, dtype=float) - baseline)
+    peak = float(dev.max())
+    if peak == 0.0:
+        return 0.0
+    n = max(1, int(round(window / dt)) + 1)
+    return float(dev[-n:].max()) / peak

@@ -9,12 +9,20 @@ from ..analysis import local_study, metrics
 from ..analysis.modal_facts import summary
 from ..catalogue import PAPER
 from . import io
+from .log import log
 
 
 def metrics_stage(sim_npz: str | Path, metrics_cfg: dict[str, Any], json: str | Path) -> None:
     """Scalar metrics of one coupled run."""
     run, meta = io.load_npz(sim_npz)
-    io.save_json(json, metrics.run_metrics(run, meta, metrics_cfg))
+    m = metrics.run_metrics(run, meta, metrics_cfg)
+    for key in m["end_share_warnings"]:
+        log.warning(
+            "%s: %s = %.3g > metrics.ringing_limit %g: the record ends ringing, its spectral "
+            "amplitudes are those of a cut record (config simulation.free_vibration)",
+            m["case"], key, m[key], metrics_cfg["ringing_limit"],
+        )  # fmt: skip
+    io.save_json(json, m)
 
 
 def modal_summary_stage(
