@@ -307,16 +307,21 @@ display(Markdown(
     f"a distinct peak at {A['bridge_acc_local_freq']:.1f} Hz, model B none."))
 figure("fig09_accelerations_20hz")
 figure("fig10_accelerations_80hz")
-ringing = [f"{k} ({c})" for c, m in (("A", A), ("B", B)) for k in m["end_share_warnings"]]
+channel = {"bridge_acc_end_share": "bridge acceleration", "rail_acc_end_share": "F-rail "
+           "acceleration", "force_end_share": "suspension force"}
+ringing = [f"{channel[k]} of {c}" for c, m in (("A", A), ("B", B)) for k in m["end_share_warnings"]]
 display(Markdown(
     f"**Record length.** Each record ends {cfg['simulation']['free_vibration']:g} s after the "
     f"tail leaves the structure (`simulation.free_vibration`), and the spectra treat it as a "
     f"transient that has come to rest. Over the last period of its fundamental the bridge "
-    f"acceleration is then still at {A['bridge_acc_end_share']:.0%} (A) and "
-    f"{B['bridge_acc_end_share']:.0%} (B) of its peak, the suspension force at "
-    f"{A['force_end_share']:.1%} / {B['force_end_share']:.1%} of its largest swing. "
-    + (f"**These exceed `metrics.ringing_limit` ({cfg['metrics']['ringing_limit']:.0%}): "
-       + ", ".join(ringing) + ".** Their spectra are of a cut record. " if ringing else "")
+    f"acceleration is then still at {100 * A['bridge_acc_end_share']:.0f} % (A) and "
+    f"{100 * B['bridge_acc_end_share']:.0f} % (B) of its peak, the F-rail's at "
+    f"{100 * A['rail_acc_end_share']:.1f} %, the suspension force at "
+    f"{100 * A['force_end_share']:.1f} / {100 * B['force_end_share']:.1f} % of its largest "
+    "swing (`*_end_share` in `metrics/<case>.json`). "
+    + (f"**Above `metrics.ringing_limit` ({100 * cfg['metrics']['ringing_limit']:g} %): the "
+       + ", ".join(ringing) + ".** Their spectra are of a record cut while it rings. "
+       if ringing else "")
     + "A spectral amplitude (2 |X| / N) of a transient falls as 1 / N when the record grows, so "
     "the amplitude rows are those of this record length, like the paper's of its own."))
 front_holds = A["force_std_front"] > B["force_std_front"] and A["gap_std_front"] > B["gap_std_front"]
