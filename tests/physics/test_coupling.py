@@ -410,3 +410,48 @@ def test_a_record_cut_while_the_bridge_rings_is_flagged(config, bases, sections)
         assert flags[-1] == [k for k in ("bridge_acc_end_share", "force_end_share") if m[k] > limit]
     assert shares[0] > shares[1] > shares[2] > 0
     assert "bridge_acc_end_share" in flags[0]
+
+
+def test_the_kernel_reads_the_module_layout_from_the_train_matrices(config, bases, vehicle):
+    """Modules of two 1.6 m magnet pairs instead of four 0.8 m ones (twice the force each,
+    twice the magnets per point, so the same rated current): the same contiguous magnets,
+    the same uniform load. At crawl speed both trains give the static FE deflection of
+    model B, and on a rigid guideway the same body bounce: the kernel and the poles take the
+    points per module and their kinematics from the train's ``B`` (the kernel had 4 points
+    and the frame's heave + pitch compiled in)."""
+    from dataclasses import replace
+
+    from maglev_bridge.interaction.coupling import simulate
+    from maglev_bridge.structure.track import modal_track
+    from maglev_bridge.vehicle.control import build_controller
+
+    train, ctrl = vehicle
+    x = np.array([-0.8, 0.8])
+    two = replace(
+        train, B=np.vstack([np.zeros(2), np.ones(2), x]), point_offsets=x, magnet_length=1.6,
+        static_force=2 * train.static_force,
+    )  # fmt: skip
+    em = config["electromagnet"]
+    em2 = em | {"magnets_per_point": 2 * em["magnets_per_point"]}
+    ctrl2 = build_controller(em2, config["controller"], two.static_force)
+    assert ctrl2.i0 == pytest.approx(ctrl.i0, rel=1e-12)
+    from maglev_bridge.interaction.stability import coupled_poles
+
+    heave = [coupled_poles(t, c) for t, c in ((train, ctrl), (two, ctrl2))]
+    assert heave[1].stable  # the same heave stiffness and damping per module: the same bounce
+    assert heave[1].freq == pytest.approx(heave[0].freq, rel=1e-9)
+    guard = config["simulation"]["dt_guard"] | {"period_error": 1.0}
+    sim = config["simulation"] | {"dt": 2e-3, "free_vibration": 0.0, "dt_guard": guard}
+    peaks = []
+    for t, c in ((train, ctrl), (two, ctrl2)):
+        b = bases["B"]
+        track = modal_track(
+            b, np.arange(len(b["freq"])), config["bridge"]["damping"], t.magnet_length,
+            config["simulation"]["shape_step"], "spread", truncation="static",
+        )  # fmt: skip
+        r = simulate(track, t, c, 2.0, sim, f"crawl_{len(t.point_offsets)}_points")
+        assert r["force"].shape[0] == t.n_points
+        peaks.append(r["bridge_disp"].max())
+    static = uniform_load_deflection(config, "B", 4 * train.static_force / train.module_pitch)
+    assert peaks[0] == pytest.approx(static["girder"], rel=3e-3)
+    assert peaks[1] == pytest.approx(peaks[0], rel=1e-4)

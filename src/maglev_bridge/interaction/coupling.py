@@ -34,6 +34,8 @@ from .kernel import advance
 from .newmark import Newmark
 from .state import NO_CONVERGENCE, OK, Chunk, Gains, History, Model, State
 
+RECORDED_DOFS = ("Z_c", "Z_s")  # module DOFs whose accelerations History keeps (body, frame)
+
 log = logging.getLogger("maglev_bridge")
 
 
@@ -67,7 +69,8 @@ def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[st
         damping_v=train.C,
         stiffness_v=train.K,
         force_to_acc=np.ascontiguousarray(train.B.T @ vehicle.inverse.T),
-        offsets=train.point_offsets,
+        contact=np.ascontiguousarray(train.B.T),
+        recorded=np.array([train.dofs.index(d) for d in RECORDED_DOFS], dtype=np.int64),
         f0=train.static_force,
         gains=Gains(ctrl.i0, ctrl.kp, ctrl.kv, ctrl.ka, ctrl.ki, ctrl.k_m, ctrl.c0),
         P_obs=P_obs,

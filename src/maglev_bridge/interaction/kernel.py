@@ -20,7 +20,6 @@ from numba import njit
 
 from ..vehicle.control import coil_current, observer_free, observer_update
 from ..vehicle.magnet import magnet_force
-from ..vehicle.train import N_DOF, POINTS_PER_MODULE
 from .newmark import correct_into, free_acceleration_into, predict_into
 from .record import flush, row_buffers, store
 from .state import GAP_OUT_OF_RANGE, NO_CONVERGENCE, OK, PointLaw
@@ -123,7 +122,7 @@ def free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, fre
     predict_into(u, ud, udd, dt, beta, gamma, up, udp)
     free_acceleration_into(vehicle[0], vehicle[1], vehicle[2], up, udp, udd_free)
     for mod in range(up.shape[0]):
-        for d in range(N_DOF):
+        for d in range(up.shape[1]):
             free_u[FREE_DISP, mod, d] = up[mod, d] + bdt2 * udd_free[mod, d]
 
 
@@ -141,21 +140,33 @@ def point_law(model):
 
 
 @njit(cache=True, inline="always")
-def evaluate(law, offsets, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
+def contact_motion(contact, p, free_u, mod, acc_f, bdt2):
+    """(acceleration from the trial forces, total acceleration, displacement) of contact point
+    ``p`` of module ``mod``: each sum_d contact[p, d] x[mod, d] over the module's DOFs, of
+    ``acc_f`` and of the free motion (``contact``: ``Train.B`` transposed)."""
+    am_f, am, zm = 0.0, 0.0, 0.0
+    for d in range(contact.shape[1]):
+        e = contact[p, d]
+        am_f += e * acc_f[mod, d]
+        am += e * free_u[FREE_ACC, mod, d]
+        zm += e * free_u[FREE_DISP, mod, d]
+    return am_f, am + am_f, zm + bdt2 * am_f
+
+
+@njit(cache=True, inline="always")
+def evaluate(law, contact, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
     """One fixed-point evaluation: gaps from the line displacement at the points (``line``,
     from the trial modal displacements) and the module motions (free part plus ``acc_f``, the
-    accelerations of the trial forces), then per force point the observer, the current
-    (eq. 3) and the force (eq. 6); fills the rows of ``w``. Returns max |df|. ``offsets``: the
-    force points of a module from its centre."""
+    accelerations of the trial forces) at the points through ``contact`` (points of a module x
+    module DOFs), then per force point the observer, the current (eq. 3) and the force
+    (eq. 6); fills the rows of ``w``. Returns max |df|."""
     bdt2, half_dt, g = law.bdt2, law.half_dt, law.gains
     q_obs, c0 = (law.q_gap, law.q_acc), g.c0
+    per_module = contact.shape[0]
     err = 0.0
     for j in range(len(guess)):
-        mod, p = j // POINTS_PER_MODULE, j % POINTS_PER_MODULE
-        xo = offsets[p]
-        am_f = acc_f[mod, 1] + acc_f[mod, 2] * xo
-        am = free_u[FREE_ACC, mod, 1] + free_u[FREE_ACC, mod, 2] * xo + am_f
-        zm = free_u[FREE_DISP, mod, 1] + free_u[FREE_DISP, mod, 2] * xo + bdt2 * am_f
+        mod, p = j // per_module, j % per_module
+        am_f, am, zm = contact_motion(contact, p, free_u, mod, acc_f, bdt2)
         gap = c0 + line[j] + irr_n[j] - zm
         w[GAP, j], w[ACC, j] = gap, -am
         v_hat = observer_update(q_obs, obs_v[j], gap, -am)
@@ -170,14 +181,14 @@ def evaluate(law, offsets, line, free_u, obs_v, irr_n, gap_old, integral_old, ac
 @njit(cache=True, inline="always")
 def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr, s, bufs):
     """Fixed-point iteration of the step's forces from the extrapolated guess in ``bufs``
-    (guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, offsets): each round the modal load
+    (guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, contact): each round the modal load
     Pf = P^T f, the trial modal displacements, the module accelerations and the line
     displacement at the active points, then ``evaluate``. The converged forces stay in the
     guess, their Pf (and inv_q Pf in inv_pf when the damping is full) in the buffers.
     ``shapes``: P, PT, the active points, the residual shapes there and their load buffer;
     ``s``: the state's gap and gap integral.
     Returns (status, iterations, err)."""
-    guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, offsets = bufs
+    guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, contact = bufs
     (P, PT, on, Pr, PrT, y, res_line), (s_gap, s_int) = shapes, s
     bdt2, f0, inv_d, inv_q = law.bdt2, law.f0, lin[0], lin[3]
     proportional, tol, max_iterations = limits
@@ -190,15 +201,16 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
         else:
             np.dot(inv_q, Pf, inv_pf)  # kept for ``accept``
             q_new[:] = free_q[FREE_DISP] - bdt2 * inv_pf
+        per_module = f_to_acc.shape[0]
         for mod in range(acc_f.shape[0]):
-            for d in range(N_DOF):
+            for d in range(acc_f.shape[1]):
                 acc_d = 0.0
-                for p in range(POINTS_PER_MODULE):
-                    acc_d += (guess[POINTS_PER_MODULE * mod + p] - f0) * f_to_acc[p, d]
+                for p in range(per_module):
+                    acc_d += (guess[per_module * mod + p] - f0) * f_to_acc[p, d]
                 acc_f[mod, d] = acc_d
         line_displacement(PT, on, n_on, q_new, w_on, line)
         add_residual(Pr, PrT, on, n_on, guess, y, w_on, res_line, line)
-        err = evaluate(law, offsets, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
+        err = evaluate(law, contact, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
         if err < tol:
             return OK, it, err
         guess[:] = w[FORCE]
@@ -222,7 +234,7 @@ def accept(newmark, proportional, lin, Q_obs, s, free_q, free_u, obs_free, guess
         qdd[:] = free_q[FREE_ACC] - load
     correct_into(free_q[PRED], free_q[PRED_RATE], qdd, dt, beta, gamma, q, qd)
     for mod in range(acc_f.shape[0]):
-        for d in range(N_DOF):
+        for d in range(acc_f.shape[1]):
             udd[mod, d] = free_u[FREE_ACC, mod, d] + acc_f[mod, d]
     correct_into(free_u[PRED], free_u[PRED_RATE], udd, dt, beta, gamma, u, ud)
     q_c, q_v = Q_obs[0], Q_obs[1]
@@ -239,17 +251,18 @@ def advance(n0, n1, chunk, model, s, h):
     q, qd, qdd, u, ud, udd, force, force_prev, gap, acc, observer, integral = s
     active, rows, weights, profile = chunk.active, chunk.rows, chunk.weights, chunk.profile
     residual, residual_disp = chunk.residual, h.residual_disp
-    n_pts, n_q, n_mod, table, stride = len(force), len(q), len(u), model.table, model.stride
+    n_pts, n_q, table, stride = len(force), len(q), model.table, model.stride
+    n_mod, n_dof = u.shape
     P, PT, on = np.empty((n_pts, n_q)), np.empty((n_q, n_pts)), np.empty(n_pts, dtype=np.int64)
     rtable = model.residual_table
     Pr, PrT = np.empty((n_pts, rtable.shape[1])), np.empty((rtable.shape[1], n_pts))
     y, res_line = np.empty(rtable.shape[1]), np.empty(n_pts)
-    free_q, free_u = np.empty((FREE_ROWS, n_q)), np.empty((FREE_ROWS, n_mod, N_DOF))
+    free_q, free_u = np.empty((FREE_ROWS, n_q)), np.empty((FREE_ROWS, n_mod, n_dof))
     guess, Pf, w = np.empty(n_pts), np.empty(n_q), np.empty((W_ROWS, n_pts))
-    acc_f = np.empty((n_mod, N_DOF))
+    acc_f = np.empty((n_mod, n_dof))
     inv_pf, trial, line = np.empty(n_q), np.empty(n_q), (np.empty(n_pts), np.empty(n_pts))
     obs = np.empty((2, n_pts))  # the observer's free part: gap estimate, v_hat
-    bufs = (guess, Pf, inv_pf, trial, *line, acc_f, w, point_law(model), model.offsets)
+    bufs = (guess, Pf, inv_pf, trial, *line, acc_f, w, point_law(model), model.contact)
     newmark, proportional = (model.dt, model.beta, model.gamma), model.proportional
     lin = (model.inv_q_diag, model.damping_q_diag, model.stiffness_q, model.inv_q, model.damping_q)
     vehicle = (model.damping_v, model.stiffness_v, model.inv_v)
@@ -286,6 +299,6 @@ def advance(n0, n1, chunk, model, s, h):
                 value += residual[r, j, o] * force[j]
             residual_disp[o, n] = value
         if n % stride == 0:
-            store(out, n // stride - first, q, qdd, force, gap, w[CURRENT], udd, it)
+            store(out, n // stride - first, q, qdd, force, gap, w[CURRENT], udd, model.recorded, it)
     flush(h, out, first, len(out[7]))
     return OK, n1, 0.0

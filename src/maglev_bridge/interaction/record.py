@@ -18,11 +18,11 @@ def row_buffers(n_rows, n_q, n_pts, n_mod):
 
 
 @njit(cache=True, inline="always")
-def store(b, k, q, qdd, force, gap, current, udd, iterations):
-    """Row k of the buffers: one stored step (``udd``: the modules' accelerations, whose body
-    and frame-heave columns are kept)."""
+def store(b, k, q, qdd, force, gap, current, udd, recorded, iterations):
+    """Row k of the buffers: one stored step (``udd``: the modules' accelerations, whose
+    columns ``recorded`` (body, frame heave) are kept)."""
     b[0][k], b[1][k], b[2][k], b[3][k], b[4][k] = q, qdd, force, gap, current
-    b[5][k], b[6][k], b[7][k] = udd[:, 0], udd[:, 1], iterations
+    b[5][k], b[6][k], b[7][k] = udd[:, recorded[0]], udd[:, recorded[1]], iterations
 
 
 @njit(cache=True, inline="always")

@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..vehicle.control import Controller
-from ..vehicle.train import POINTS_PER_MODULE, Train
+from ..vehicle.train import Train
 
 MARGINAL = 1e-12  # a real part within this share of the largest |pole| is zero (round-off)
 
@@ -91,7 +91,7 @@ def state_matrix(
     K = block_diag(np.diag(omega**2) if n_q else np.zeros((0, 0)), np.kron(np.eye(n_mod), train.K))
     g = ctrl.force_gains()
     Mt_inv = np.linalg.inv(M + g["acc"] * F @ Ea)
-    n_x = n_q + 3 * n_mod
+    n_x = n_q + train.M.shape[0] * n_mod
     with_integral = ctrl.ki != 0.0
     n_o = n_pts * (3 if with_integral else 2)
     # X'' = Rx X + Rv X' + Rw v_hat + Rs s
@@ -142,7 +142,8 @@ def coupled_poles(
     lam = []
     if P is not None:  # the modes with the modules on the structure (perhaps none)
         on_structure = replace(train, module_offsets=train.module_offsets[on])
-        A = state_matrix(on_structure, ctrl, P[np.repeat(on, POINTS_PER_MODULE)], omega, damping)
+        rows = np.repeat(on, len(train.point_offsets))  # the points of those modules
+        A = state_matrix(on_structure, ctrl, P[rows], omega, damping)
         lam.append(np.linalg.eigvals(A))
     if not on.all():  # every module off the structure has the poles of this one
         one = replace(train, module_offsets=train.module_offsets[:1])

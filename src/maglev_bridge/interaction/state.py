@@ -16,9 +16,9 @@ class State(NamedTuple):
     q: np.ndarray  # (n_q,) modal co-ordinates
     qd: np.ndarray  # (n_q,)
     qdd: np.ndarray  # (n_q,)
-    u: np.ndarray  # (n_modules, 3) body, frame heave, frame pitch
-    ud: np.ndarray  # (n_modules, 3)
-    udd: np.ndarray  # (n_modules, 3)
+    u: np.ndarray  # (n_modules, module DOFs): ``Train.dofs`` (body, frame heave, frame pitch)
+    ud: np.ndarray  # (n_modules, module DOFs)
+    udd: np.ndarray  # (n_modules, module DOFs)
     force: np.ndarray  # (n_points,) magnet forces [N]
     force_prev: np.ndarray  # (n_points,) at the step before (extrapolation)
     gap: np.ndarray  # (n_points,) [m]
@@ -65,11 +65,12 @@ class Model(NamedTuple):
     proportional: bool  # modal damping diagonal
     inv_q_diag: np.ndarray  # (n_q,) diagonal of inv_q, used when proportional
     damping_q_diag: np.ndarray  # (n_q,)
-    inv_v: np.ndarray  # (3, 3) train module effective-mass inverse
-    damping_v: np.ndarray  # (3, 3)
-    stiffness_v: np.ndarray  # (3, 3)
+    inv_v: np.ndarray  # (module DOFs, module DOFs) train module effective-mass inverse
+    damping_v: np.ndarray  # (module DOFs, module DOFs)
+    stiffness_v: np.ndarray  # (module DOFs, module DOFs)
     force_to_acc: np.ndarray  # (points per module, module DOFs) accelerations per unit force
-    offsets: np.ndarray  # (points per module,) force points from the module centre [m]
+    contact: np.ndarray  # (points per module, module DOFs) DOFs -> point's vertical motion, B^T
+    recorded: np.ndarray  # (2,) int: the DOFs kept as body_acc and frame_acc
     f0: float  # static force per point [N]
     gains: Gains
     P_obs: np.ndarray  # (2, 2) trapezoidal observer step

@@ -32,15 +32,17 @@ POINTS_PER_MODULE = 4  # published: "four pairs of electromagnets per frame pair
 class Train:
     """Module matrices and geometry (SI)."""
 
-    M: np.ndarray  # (N_DOF, N_DOF) module mass
-    C: np.ndarray  # (N_DOF, N_DOF) module damping
-    K: np.ndarray  # (N_DOF, N_DOF) module stiffness
-    B: np.ndarray  # (N_DOF, POINTS_PER_MODULE) force points -> generalised module forces
-    point_offsets: np.ndarray  # (POINTS_PER_MODULE,) force-point x from the module centre [m]
+    M: np.ndarray  # (n_dof, n_dof) module mass
+    C: np.ndarray  # (n_dof, n_dof) module damping
+    K: np.ndarray  # (n_dof, n_dof) module stiffness
+    B: np.ndarray  # (n_dof, points) force points -> generalised module forces; B^T: DOFs ->
+    #                the points' vertical motion (the kernel's contact kinematics)
+    point_offsets: np.ndarray  # (points,) force-point x from the module centre [m]
     module_offsets: np.ndarray  # (n_module,) module centre x behind the train's nose [m]
     module_pitch: float  # [m]
     magnet_length: float  # [m]
     static_force: float  # f0 per force point [N]
+    dofs: tuple[str, ...] = MODULE_DOFS  # names of the module DOFs, in the matrices' order
 
     @property
     def n_modules(self) -> int:
@@ -48,7 +50,7 @@ class Train:
 
     @property
     def n_points(self) -> int:
-        return POINTS_PER_MODULE * self.n_modules
+        return len(self.point_offsets) * self.n_modules
 
     @property
     def length(self) -> float:
