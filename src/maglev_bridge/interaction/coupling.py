@@ -34,8 +34,6 @@ from .kernel import advance
 from .newmark import Newmark
 from .state import NO_CONVERGENCE, OK, Chunk, Gains, History, Model, State
 
-RECORDED_DOFS = ("Z_c", "Z_s")  # module DOFs whose accelerations History keeps (body, frame)
-
 log = logging.getLogger("maglev_bridge")
 
 
@@ -70,9 +68,9 @@ def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[st
         stiffness_v=train.K,
         force_to_acc=np.ascontiguousarray(train.B.T @ vehicle.inverse.T),
         contact=np.ascontiguousarray(train.B.T),
-        recorded=np.array([train.dofs.index(d) for d in RECORDED_DOFS], dtype=np.int64),
+        recorded=np.array([train.dofs.index(d) for d in train.recorded], dtype=np.int64),
         f0=train.static_force,
-        gains=Gains(ctrl.i0, ctrl.kp, ctrl.kv, ctrl.ka, ctrl.ki, ctrl.k_m, ctrl.c0),
+        gains=Gains(ctrl.i0, ctrl.kp, ctrl.kv, ctrl.ka, ctrl.ki, ctrl.k_m, ctrl.c0, ctrl.law),
         P_obs=P_obs,
         Q_obs=Q_obs,
         tol=sim["tolerance"] * train.static_force,
@@ -123,7 +121,8 @@ def empty_history(t: np.ndarray, nose: np.ndarray, n_q: int, train: Train, ctrl:
         rail_acc=np.zeros(0),
         residual_disp=np.zeros((0, 0)),
     )
-    h.force[:, 0], h.gap[:, 0], h.current[:, 0] = train.static_force, ctrl.c0, ctrl.i0
+    h.force[:, 0], h.gap[:, 0] = train.static_force, ctrl.c0
+    h.current[:, 0] = ctrl.rest_current
     return h
 
 

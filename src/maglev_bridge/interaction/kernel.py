@@ -18,6 +18,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..vehicle.contact import LINEAR
 from ..vehicle.control import coil_current, observer_free, observer_update
 from ..vehicle.magnet import magnet_force
 from .newmark import correct_into, free_acceleration_into, predict_into
@@ -171,9 +172,12 @@ def evaluate(law, contact, line, free_u, obs_v, irr_n, gap_old, integral_old, ac
         w[GAP, j], w[ACC, j] = gap, -am
         v_hat = observer_update(q_obs, obs_v[j], gap, -am)
         integral = integral_old[j] + half_dt * (gap_old[j] - c0 + gap - c0)
-        current = coil_current(gap, v_hat, -am, integral, g.i0, g.kp, g.kv, g.ka, g.ki, c0)
-        w[INTEGRAL, j], w[CURRENT, j] = integral, current
-        w[FORCE, j] = magnet_force(current, gap, g.k_m)
+        out = coil_current(gap, v_hat, -am, integral, g.i0, g.kp, g.kv, g.ka, g.ki, c0)
+        w[INTEGRAL, j] = integral
+        if g.law == LINEAR:  # a spring-damper contact: the law gives the force
+            w[CURRENT, j], w[FORCE, j] = 0.0, out
+        else:  # a magnet: the law gives the coil current, eq. (6) the force
+            w[CURRENT, j], w[FORCE, j] = out, magnet_force(out, gap, g.k_m)
         err = max(err, abs(w[FORCE, j] - guess[j]))
     return err
 

@@ -29,7 +29,10 @@ class State(NamedTuple):
 
 class Gains(NamedTuple):
     """The constants of one force point's law (eqs. 3 and 6), SI: rated current, the gap,
-    velocity, acceleration and integral gains, the magnet constant k_m and the rated gap."""
+    velocity, acceleration and integral gains, the magnet constant k_m and the rated gap;
+    ``law`` says what the law's output drives (``vehicle.contact``): ``MAGNET``, a coil current
+    into eq. (6), or ``LINEAR``, the force itself (a spring-damper contact: i0 = f0, kp = k,
+    kv = c)."""
 
     i0: float
     kp: float
@@ -38,6 +41,7 @@ class Gains(NamedTuple):
     ki: float
     k_m: float
     c0: float
+    law: int
 
 
 class PointLaw(NamedTuple):

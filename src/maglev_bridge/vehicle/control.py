@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 
 from ..errors import ParameterError
+from .contact import MAGNET
 from .magnet import force_constant, linear_coefficients, rated_current
 
 
@@ -62,6 +63,12 @@ class Controller:
     i0: float  # rated current [A]
     k_m: float  # force constant of a force point [N m^2/A^2]
     f0: float  # static force of a force point [N]
+    law = MAGNET  # the gap law's output is a coil current, into eq. (6)
+
+    @property
+    def rest_current(self) -> float:
+        """The coil current at rest [A]."""
+        return self.i0
 
     def observer_matrices(self) -> tuple[np.ndarray, np.ndarray]:
         """x' = A x + B y with x = (c_hat, v_hat), y = (c, a)."""

@@ -43,6 +43,7 @@ class Train:
     magnet_length: float  # [m]
     static_force: float  # f0 per force point [N]
     dofs: tuple[str, ...] = MODULE_DOFS  # names of the module DOFs, in the matrices' order
+    recorded: tuple[str, str] = ("Z_c", "Z_s")  # the DOFs kept as History body_acc, frame_acc
 
     @property
     def n_modules(self) -> int:
