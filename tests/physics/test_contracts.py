@@ -65,16 +65,94 @@ def test_a_spring_contact_refuses_a_negative_spring_or_dashpot(k, c, match):
         SpringContact(k, c, 1.0)
 
 
-def test_the_spring_contact_rate_is_the_trapezoidal_derivative():
-    """d'_1 = 2 (d_1 - d_0) / dt - d'_0 through the observer step, d_hat tracking d: for
-    d = t^2 (from d'(0) = 0) the trapezoidal rule is exact, d' = 2 t."""
+def test_the_spring_contact_rate_is_the_backward_difference():
+    """d'_1 = (d_1 - d_0) / dt through the observer step, d_hat tracking d: exact for a ramp,
+    and after a kink (d = max(0, t - t_k)) d' steps to the new slope at once, no ringing."""
     from maglev_bridge.vehicle.contact import SpringContact
 
-    dt = 1e-3
+    dt, t_k = 1e-3, 4.5e-3
     P, Q = SpringContact(1.0, 0.0, 1.0).observer_step(dt)
-    x, y0 = np.zeros(2), np.zeros(2)
-    for n in range(1, 11):
-        y1 = np.array([(n * dt) ** 2, 0.0])
+    x, y0, rates = np.zeros(2), np.zeros(2), []
+    for n in range(1, 21):
+        y1 = np.array([max(0.0, n * dt - t_k), 0.0])
         x = P @ x + Q @ (y0 + y1)
         y0 = y1
-    assert x == pytest.approx([(10 * dt) ** 2, 2 * 10 * dt], rel=1e-9)
+        rates.append(x[1])
+    assert x[0] == pytest.approx(20 * dt - t_k, rel=1e-12)
+    assert rates[:4] == [0.0] * 4 and rates[4] == pytest.approx(0.5, rel=1e-9)
+    assert rates[5:] == pytest.approx([1.0] * 15, rel=1e-9)
+
+
+def sine_series_reference(beam, car, speed, n_modes=20):
+    """An independent solution of a two-axle car on springs and dashpots crossing a simply
+    supported Euler-Bernoulli span: 20 sine modes (to 1.9 kHz), exact contact kinematics (the
+    dashpot sees the convective rate v w'), scipy's adaptive DOP853 at rtol 1e-10, from the
+    front axle at x = 0 to the rear axle leaving; histories against the front axle's x."""
+    from scipy.integrate import solve_ivp
+
+    L, EI, m = beam["span"], beam["E"] * beam["I"], beam["mass"]
+    n = np.arange(1, n_modes + 1)
+    omega = (n * np.pi / L) ** 2 * np.sqrt(EI / m)
+    half, M, J = car["axle_spacing"] / 2, car["mass"], car["pitch_inertia"]
+    k, c, W = car["stiffness"], car["damping"], car["mass"] * car["g"] / 2
+    offsets = np.array([half, -half])  # from the centre of mass, front first
+
+    def forces(t, y):
+        q, qd, (z, th, zd, thd) = y[:n_modes], y[n_modes : 2 * n_modes], y[2 * n_modes :]
+        x = speed * t - half + offsets  # the front axle at v t
+        on = (x >= 0) & (x <= L)
+        phi = np.where(on[:, None], np.sin(np.outer(x, n) * np.pi / L), 0.0)
+        dphi = np.where(on[:, None], np.cos(np.outer(x, n) * np.pi / L) * n * np.pi / L, 0.0)
+        w, wd = phi @ q, phi @ qd + speed * (dphi @ q)  # the line under each axle, upward
+        d, dd = w - (z + offsets * th), wd - (zd + offsets * thd)
+        return phi, W + k * d + c * dd  # upward on the car, downward on the beam
+
+    def rhs(t, y):
+        phi, f = forces(t, y)
+        q, qd = y[:n_modes], y[n_modes : 2 * n_modes]
+        qdd = -(omega**2) * q - (2 / (m * L)) * (phi.T @ f)
+        zdd, thdd = np.sum(f - W) / M, np.sum(offsets * (f - W)) / J
+        return np.concatenate([qd, qdd, y[2 * n_modes + 2 :], [zdd, thdd]])
+
+    t_end = (L + 2 * half) / speed
+    t = np.linspace(0.0, t_end, 4001)
+    sol = solve_ivp(rhs, (0.0, t_end), np.zeros(2 * n_modes + 4), method="DOP853", t_eval=t,
+                    rtol=1e-10, atol=1e-14)  # fmt: skip
+    y = sol.y
+    mid = np.sin(n * np.pi / 2)
+    acc = np.array([rhs(ti, y[:, i])[2 * n_modes + 2 :] for i, ti in enumerate(t)]).T
+    force = np.array([forces(ti, y[:, i])[1] for i, ti in enumerate(t)]).T
+    return {"front": speed * t, "defl": -(mid @ y[:n_modes]), "heave_acc": acc[0],
+            "pitch_acc": acc[1], "force": force[0]}  # fmt: skip
+
+
+TWO_AXLE_TOLERANCE = {"defl": 3e-3, "heave_acc": 3e-3, "force": 3e-3, "pitch_acc": 6e-3}
+
+
+def test_a_damped_two_axle_car_against_an_independent_sine_series(config):
+    """The Yang & Yau span under a two-axle car (4 m axles, radius of gyration 1.5 m, dashpots
+    of 5e4 N s/m: the heave mode 12 % damped): the coupled loop on the FE basis to 500 Hz
+    (with the static correction) against ``sine_series_reference``, which shares no code with
+    it. Each history's largest and smallest value within ``TWO_AXLE_TOLERANCE`` of the
+    reference history's largest magnitude. The pitch acceleration steps where an axle's
+    dashpot meets the slope of the loaded span (c v w'(0)); its extremes converge with the
+    basis and dt: measured 0.96 % of its scale on the 150 Hz basis at dt = 1e-4 s, 0.44 % to
+    500 Hz, 0.36 % to 500 Hz at 5e-5 s; the other histories agree to 0.12 %."""
+    c = contracts.load(CONTRACTS[0])
+    car = c["vehicle"] | {"axle_spacing": 4.0, "pitch_inertia": 5750.0 * 1.5**2,
+                          "damping": 5.0e4}  # fmt: skip
+    h = contracts.run(c | {"vehicle": car}, config, f_max=500.0)["history"]
+    speed = c["speed_kmh"] / 3.6
+    ref = sine_series_reference(c["structure"], car | {"g": c["g"]}, speed)
+    on = (h.x_nose >= 0.0) & (h.x_nose <= ref["front"][-1])
+    pairs = {
+        "defl": (h.bridge_disp[on], ref["defl"]),
+        "heave_acc": (h.body_acc[0, on], ref["heave_acc"]),
+        "pitch_acc": (h.frame_acc[0, on], ref["pitch_acc"]),
+        "force": (h.force[0, on] - h.force[0, 0], ref["force"] - ref["force"][0]),
+    }
+    for name, (a, b) in pairs.items():
+        scale = np.abs(b).max()  # an extreme near zero is judged against the history's size
+        for extreme in (np.max, np.min):
+            error = abs(extreme(a) - extreme(b)) / scale
+            assert error <= TWO_AXLE_TOLERANCE[name], (name, extreme.__name__, error)

@@ -27,7 +27,8 @@ from ..vehicle.train import Train
 
 KEYS = {"name", "source", "structure", "vehicle", "g", "speed_kmh", "start", "reference"}
 STRUCTURE = {"span", "E", "I", "mass"}
-VEHICLES = {"sprung_mass": {"type", "mass", "stiffness", "damping"}}
+VEHICLES = {"sprung_mass": {"type", "mass", "stiffness", "damping"}}  # required keys
+OPTIONAL = {"sprung_mass": {"axle_spacing", "pitch_inertia"}}  # both or neither: a two-axle car
 QUANTITIES = {
     "midspan_defl_max", "midspan_defl_mass_at_midspan", "midspan_defl_mass_leaving",
     "mass_acc_max", "contact_force_max", "contact_force_min",
@@ -56,7 +57,8 @@ def load(path: str | Path) -> dict[str, Any]:
     kind = c["vehicle"].get("type")
     if kind not in VEHICLES:
         raise ParameterError(f"{where}: vehicle.type", f"{kind!r} is not one of {sorted(VEHICLES)}")
-    _exact(f"{where}: vehicle", c["vehicle"], VEHICLES[kind])
+    extra = OPTIONAL[kind] & set(c["vehicle"])
+    _exact(f"{where}: vehicle", c["vehicle"], VEHICLES[kind] | (OPTIONAL[kind] if extra else set()))
     for name, ref in c["reference"].items():
         if name not in QUANTITIES:
             raise ParameterError(f"{where}: reference.{name}", f"not one of {sorted(QUANTITIES)}")
@@ -68,15 +70,29 @@ def load(path: str | Path) -> dict[str, Any]:
 
 
 def sprung_mass(vehicle: dict[str, Any], g: float) -> tuple[Train, SpringContact]:
-    """One mass on one contact point (DOF z, upward) and its spring-damper law."""
-    weight = vehicle["mass"] * g
+    """A rigid body on springs whose lower ends ride on the structure, and their spring-damper
+    law: one contact (DOF z, upward) or, with ``axle_spacing`` s and ``pitch_inertia`` J, two
+    at +-s/2 from the centre of mass (DOFs z and theta, nose-up; the front contact first, at
+    the vehicle's nose), each carrying half the weight."""
+    mass, weight = vehicle["mass"], vehicle["mass"] * g
+    if "axle_spacing" in vehicle:
+        half = vehicle["axle_spacing"] / 2
+        offsets = np.array([half, -half])
+        M, B, dofs = (
+            np.diag([mass, vehicle["pitch_inertia"]]),
+            np.vstack([np.ones(2), offsets]),
+            ("z", "theta"),
+        )
+    else:
+        half, offsets, M, B, dofs = 0.0, np.zeros(1), np.array([[mass]]), np.ones((1, 1)), ("z",)
+    n_dof = len(dofs)
     train = Train(
-        M=np.array([[vehicle["mass"]]]), C=np.zeros((1, 1)), K=np.zeros((1, 1)),
-        B=np.ones((1, 1)), point_offsets=np.zeros(1), module_offsets=np.zeros(1),
-        module_pitch=0.0, magnet_length=0.0, static_force=weight, dofs=("z",),
-        recorded=("z", "z"),
+        M=M, C=np.zeros((n_dof, n_dof)), K=np.zeros((n_dof, n_dof)), B=B, point_offsets=offsets,
+        module_offsets=np.array([-half]), module_pitch=2 * half, magnet_length=0.0,
+        static_force=weight / len(offsets), dofs=dofs, recorded=("z", dofs[-1]),
     )  # fmt: skip
-    return train, SpringContact(vehicle["stiffness"], vehicle["damping"], weight)
+    law = SpringContact(vehicle["stiffness"], vehicle["damping"], weight / len(offsets))
+    return train, law
 
 
 def span_config(config: dict[str, Any], structure: dict[str, Any]) -> dict[str, Any]:
@@ -94,15 +110,20 @@ def span_config(config: dict[str, Any], structure: dict[str, Any]) -> dict[str, 
     return c
 
 
-def run(contract: dict[str, Any], config: dict[str, Any], dt: float = 1e-4) -> dict[str, float]:
-    """The contract's quantities from the project's FE basis and coupled loop."""
+def run(
+    contract: dict[str, Any], config: dict[str, Any], dt: float = 1e-4, f_max: float | None = None
+) -> dict[str, Any]:
+    """The contract's quantities from the project's FE basis (to ``f_max``, by default
+    modal.f_max, with the static correction) and coupled loop, and the histories they come
+    from (``history``)."""
     from ..interaction.coupling import simulate
     from ..structure.bridge import model_basis
     from ..structure.track import modal_track
 
     span = contract["structure"]["span"]
     m = config["modal"]
-    basis = model_basis(span_config(config, contract["structure"]), "contract", m["f_max"], 1.0)
+    f_max = m["f_max"] if f_max is None else f_max
+    basis = model_basis(span_config(config, contract["structure"]), "contract", f_max, 1.0)
     damping = {"zeta": 0.0, "f_pair": config["bridge"]["damping"]["f_pair"]}
     track = modal_track(
         basis, np.arange(len(basis["freq"])), damping, 0.0, config["simulation"]["shape_step"],
@@ -113,7 +134,7 @@ def run(contract: dict[str, Any], config: dict[str, Any], dt: float = 1e-4) -> d
     sim = config["simulation"] | {"dt": dt, "free_vibration": 0.0, "gap_limits": [-1.0, 1.0]}
     h = simulate(track, train, law, speed, sim, "contract")
     x, defl = h.x_nose, h.bridge_disp
-    on = (x >= 0.0) & (x <= span)
+    on = (x >= 0.0) & (x <= span + train.length)  # the nose on the span to the tail off it
     return {
         "f1": float(basis["freq"][0]),
         "midspan_defl_max": float(defl.max()),
@@ -122,4 +143,5 @@ def run(contract: dict[str, Any], config: dict[str, Any], dt: float = 1e-4) -> d
         "mass_acc_max": float(np.abs(h.body_acc[0, on]).max()),
         "contact_force_max": float(h.force[0, on].max()),
         "contact_force_min": float(h.force[0, on].min()),
+        "history": h,
     }

@@ -9,10 +9,13 @@ structure, is
     f = f0 + k d + c d',    f0 = the static load of the point.
 
 It is the gap law of eq. (3) with a force for its output: f0 + kp d + kv v (kp = k, kv = c,
-rated gap 0). The rate d' is the trapezoidal derivative of d, the first-order twin of
-Newmark's average-acceleration rule: d'_1 = 2 (d_1 - d_0) / dt - d'_0, written as the
-observer step x_1 = P x_0 + Q (y_0 + y_1) of ``control`` with x = (d_hat, d'), so that the
-coupled loop (``kernel``) runs magnets and springs alike.
+rated gap 0). The rate d' is the backward difference d'_1 = (d_1 - d_0) / dt: first order
+(a phase lag of dt / 2, 0.04 % of the damping force of a 2.65 Hz mode at dt = 1e-4 s), but
+it settles at once after the kink in d where a contact enters or leaves a span (d' jumps by
+v w'); the trapezoidal derivative 2 (d_1 - d_0) / dt - d'_0 would ring there at the Nyquist
+frequency, undamped. It is written as the observer step x_1 = P x_0 + Q (y_0 + y_1) of
+``control`` with x = (d_hat, d'), so that the coupled loop (``kernel``) runs magnets and
+springs alike.
 """
 
 from __future__ import annotations
@@ -59,8 +62,8 @@ class SpringContact:
         return self.c
 
     def observer_step(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """The trapezoidal derivative as x_1 = P x_0 + Q (y_0 + y_1), y = (d, a): d_hat_1 =
-        -d_hat_0 + d_0 + d_1 = d_1 and d'_1 = -d'_0 + (2 / dt)(d_0 + d_1) - (4 / dt) d_hat_0."""
-        P = np.array([[-1.0, 0.0], [-4.0 / dt, -1.0]])
-        Q = np.array([[1.0, 0.0], [2.0 / dt, 0.0]])
+        """The backward difference as x_1 = P x_0 + Q (y_0 + y_1), y = (d, a): d_hat_1 =
+        -d_hat_0 + d_0 + d_1 = d_1 and d'_1 = (d_0 + d_1) / dt - (2 / dt) d_hat_0."""
+        P = np.array([[-1.0, 0.0], [-2.0 / dt, 0.0]])
+        Q = np.array([[1.0, 0.0], [1.0 / dt, 0.0]])
         return P, Q
