@@ -169,6 +169,9 @@ def test_the_gap_gain_keeps_a_positive_current_over_the_gap_limits(config, modul
         check_authority(stiff, gap_min)
     assert e.value.key == "controller.kp"
     assert ctrl.kp_range(ctrl.c0)[1] == float("inf")  # c0 at gap_min: refused on its own key
+    with pytest.raises(ParameterError, match=r"leaves no gap gain") as e:  # an empty range
+        check_authority(ctrl, 0.0)
+    assert e.value.key == "simulation.gap_limits"
 
 
 def test_the_linear_poles_give_no_upper_bound_on_the_gap_gain(config, module):

@@ -112,6 +112,13 @@ class Controller:
 def check_authority(ctrl: Controller, gap_min: float) -> None:
     """Refuse a gap gain that reverses the coil current at a gap the run still accepts
     (``gap_min``, the lower of ``simulation.gap_limits``): ``Controller.kp_range``."""
+    if gap_min <= 0:  # kp_range is empty: i0 / (c0 - gap_min) <= i0 / c0
+        raise ParameterError(
+            "simulation.gap_limits",
+            f"a lowest accepted gap of {gap_min:g} m leaves no gap gain: every kp above "
+            "i0/c0 (a positive levitation stiffness) reverses the coil current before the gap "
+            "closes (allowed range: above 0 m)",
+        )
     high = ctrl.kp_range(gap_min)[1]
     if ctrl.kp > high:
         reversal = ctrl.c0 - ctrl.i0 / ctrl.kp
