@@ -66,7 +66,7 @@ def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[st
         inv_v=vehicle.inverse,
         damping_v=train.C,
         stiffness_v=train.K,
-        force_to_acc=np.ascontiguousarray(train.B.T @ vehicle.inverse.T),
+        acc_per_force=np.ascontiguousarray(vehicle.inverse @ train.B),
         contact=np.ascontiguousarray(train.B.T),
         recorded=np.array([train.dofs.index(d) for d in train.recorded], dtype=np.int64),
         f0=train.static_force,

@@ -141,33 +141,39 @@ def point_law(model):
 
 
 @njit(cache=True, inline="always")
-def contact_motion(contact, p, free_u, mod, acc_f, bdt2):
-    """(acceleration from the trial forces, total acceleration, displacement) of contact point
-    ``p`` of module ``mod``: each sum_d contact[p, d] x[mod, d] over the module's DOFs, of
-    ``acc_f`` and of the free motion (``contact``: ``Train.B`` transposed)."""
-    am_f, am, zm = 0.0, 0.0, 0.0
-    for d in range(contact.shape[1]):
-        e = contact[p, d]
-        am_f += e * acc_f[mod, d]
-        am += e * free_u[FREE_ACC, mod, d]
-        zm += e * free_u[FREE_DISP, mod, d]
-    return am_f, am + am_f, zm + bdt2 * am_f
+def free_contact_motion(contact, free_u, out):
+    """out[0, j], out[1, j]: the free acceleration and displacement of every contact point
+    j (module-major), sum_d contact[p, d] x[mod, d] over the module's DOFs (``contact``:
+    ``Train.B`` transposed); once per step, the iterations add the trial forces' part."""
+    per_module = contact.shape[0]
+    for j in range(out.shape[1]):
+        mod, p = j // per_module, j % per_module
+        acc, disp = 0.0, 0.0
+        for d in range(contact.shape[1]):
+            e = contact[p, d]
+            acc += e * free_u[FREE_ACC, mod, d]
+            disp += e * free_u[FREE_DISP, mod, d]
+        out[0, j], out[1, j] = acc, disp
 
 
 @njit(cache=True, inline="always")
-def evaluate(law, contact, line, free_u, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
+def evaluate(law, contact, line, free_pt, obs_v, irr_n, gap_old, integral_old, acc_f, guess, w):
     """One fixed-point evaluation: gaps from the line displacement at the points (``line``,
-    from the trial modal displacements) and the module motions (free part plus ``acc_f``, the
-    accelerations of the trial forces) at the points through ``contact`` (points of a module x
-    module DOFs), then per force point the observer, the current (eq. 3) and the force
-    (eq. 6); fills the rows of ``w``. Returns max |df|."""
+    from the trial modal displacements) and the points' motions (their free part ``free_pt``
+    plus, through ``contact``, the module accelerations of the trial forces ``acc_f``), then
+    per force point the observer, the current (eq. 3) and the force (eq. 6); fills the rows
+    of ``w``. Returns max |df|."""
     bdt2, half_dt, g = law.bdt2, law.half_dt, law.gains
     q_obs, c0 = (law.q_gap, law.q_acc), g.c0
     per_module = contact.shape[0]
     err = 0.0
     for j in range(len(guess)):
         mod, p = j // per_module, j % per_module
-        am_f, am, zm = contact_motion(contact, p, free_u, mod, acc_f, bdt2)
+        am_f = 0.0
+        for d in range(contact.shape[1]):
+            am_f += contact[p, d] * acc_f[mod, d]
+        am = free_pt[0, j] + am_f
+        zm = free_pt[1, j] + bdt2 * am_f
         gap = c0 + line[j] + irr_n[j] - zm
         w[GAP, j], w[ACC, j] = gap, -am
         v_hat = observer_update(q_obs, obs_v[j], gap, -am)
@@ -183,16 +189,16 @@ def evaluate(law, contact, line, free_u, obs_v, irr_n, gap_old, integral_old, ac
 
 
 @njit(cache=True, inline="always")
-def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr, s, bufs):
+def iterate_forces(lin, limits, acc_per_force, shapes, n_on, free_q, obs, irr, s, bufs):
     """Fixed-point iteration of the step's forces from the extrapolated guess in ``bufs``
-    (guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, contact): each round the modal load
-    Pf = P^T f, the trial modal displacements, the module accelerations and the line
+    (guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, contact, free_pt): each round the
+    modal load Pf = P^T f, the trial modal displacements, the module accelerations and the line
     displacement at the active points, then ``evaluate``. The converged forces stay in the
     guess, their Pf (and inv_q Pf in inv_pf when the damping is full) in the buffers.
     ``shapes``: P, PT, the active points, the residual shapes there and their load buffer;
     ``s``: the state's gap and gap integral.
     Returns (status, iterations, err)."""
-    guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, contact = bufs
+    guess, Pf, inv_pf, q_new, w_on, line, acc_f, w, law, contact, free_pt = bufs
     (P, PT, on, Pr, PrT, y, res_line), (s_gap, s_int) = shapes, s
     bdt2, f0, inv_d, inv_q = law.bdt2, law.f0, lin[0], lin[3]
     proportional, tol, max_iterations = limits
@@ -205,16 +211,17 @@ def iterate_forces(lin, limits, f_to_acc, shapes, n_on, free_q, free_u, obs, irr
         else:
             np.dot(inv_q, Pf, inv_pf)  # kept for ``accept``
             q_new[:] = free_q[FREE_DISP] - bdt2 * inv_pf
-        per_module = f_to_acc.shape[0]
+        n_dof, per_module = acc_per_force.shape
         for mod in range(acc_f.shape[0]):
-            for d in range(acc_f.shape[1]):
+            first = per_module * mod
+            for d in range(n_dof):
                 acc_d = 0.0
                 for p in range(per_module):
-                    acc_d += (guess[per_module * mod + p] - f0) * f_to_acc[p, d]
+                    acc_d += (guess[first + p] - f0) * acc_per_force[d, p]
                 acc_f[mod, d] = acc_d
         line_displacement(PT, on, n_on, q_new, w_on, line)
         add_residual(Pr, PrT, on, n_on, guess, y, w_on, res_line, line)
-        err = evaluate(law, contact, line, free_u, obs, irr, s_gap, s_int, acc_f, guess, w)
+        err = evaluate(law, contact, line, free_pt, obs, irr, s_gap, s_int, acc_f, guess, w)
         if err < tol:
             return OK, it, err
         guess[:] = w[FORCE]
@@ -266,12 +273,13 @@ def advance(n0, n1, chunk, model, s, h):
     acc_f = np.empty((n_mod, n_dof))
     inv_pf, trial, line = np.empty(n_q), np.empty(n_q), (np.empty(n_pts), np.empty(n_pts))
     obs = np.empty((2, n_pts))  # the observer's free part: gap estimate, v_hat
-    bufs = (guess, Pf, inv_pf, trial, *line, acc_f, w, point_law(model), model.contact)
+    free_pt = np.empty((2, n_pts))  # the points' free acceleration and displacement
+    bufs = (guess, Pf, inv_pf, trial, *line, acc_f, w, point_law(model), model.contact, free_pt)
     newmark, proportional = (model.dt, model.beta, model.gamma), model.proportional
     lin = (model.inv_q_diag, model.damping_q_diag, model.stiffness_q, model.inv_q, model.damping_q)
     vehicle = (model.damping_v, model.stiffness_v, model.inv_v)
     limits = (proportional, model.tol, model.max_iterations)
-    P_obs, Q_obs, force_to_acc = model.P_obs, model.Q_obs, model.force_to_acc
+    P_obs, Q_obs, acc_per_force = model.P_obs, model.Q_obs, model.acc_per_force
     shapes = (P, PT, on, Pr, PrT, y, res_line)  # what the force iteration reads
     gap_state = (gap, integral)
     first = (n0 + stride - 1) // stride  # the first history column of this chunk
@@ -281,6 +289,7 @@ def advance(n0, n1, chunk, model, s, h):
         n_on = magnet_shapes(active, rows, weights, r, table, P, PT, on)
         residual_rows(on, n_on, rows, weights, r, rtable, Pr, PrT)
         free_motion(newmark, proportional, lin, vehicle, q, qd, qdd, u, ud, udd, free_q, free_u)
+        free_contact_motion(model.contact, free_u, free_pt)
         for j in range(n_pts):
             obs[0, j], obs[1, j] = observer_free(
                 P_obs, Q_obs, observer[0, j], observer[1, j], gap[j], acc[j]
@@ -288,7 +297,7 @@ def advance(n0, n1, chunk, model, s, h):
             guess[j] = 2.0 * force[j] - force_prev[j]  # linear extrapolation
         irr_n = profile[r if profile.shape[0] > 1 else 0]
         status, it, err = iterate_forces(
-            lin, limits, force_to_acc, shapes, n_on, free_q, free_u, obs[1], irr_n, gap_state, bufs
+            lin, limits, acc_per_force, shapes, n_on, free_q, obs[1], irr_n, gap_state, bufs
         )
         if status == OK and not (w[GAP].min() >= model.gap_lo and w[GAP].max() <= model.gap_hi):
             status = GAP_OUT_OF_RANGE

@@ -72,7 +72,7 @@ class Model(NamedTuple):
     inv_v: np.ndarray  # (module DOFs, module DOFs) train module effective-mass inverse
     damping_v: np.ndarray  # (module DOFs, module DOFs)
     stiffness_v: np.ndarray  # (module DOFs, module DOFs)
-    force_to_acc: np.ndarray  # (points per module, module DOFs) accelerations per unit force
+    acc_per_force: np.ndarray  # (module DOFs, points per module) accelerations per unit force
     contact: np.ndarray  # (points per module, module DOFs) DOFs -> point's vertical motion, B^T
     recorded: np.ndarray  # (2,) int: the DOFs kept as body_acc and frame_acc
     f0: float  # static force per point [N]
