@@ -104,3 +104,21 @@ def test_an_unknown_study_is_refused_naming_it(config):
     bad = config | {"studies": {"viaductt": {"models": ["viaduct"], "speeds_kmh": [100.0]}}}
     with pytest.raises(ValueError, match=r"config key 'studies.viaductt': not a study"):
         cases.expand(bad)
+
+
+def test_a_basis_is_keyed_by_what_shapes_the_modes(config):
+    """``cases.basis_names``: a variant of the train, the controller or the damping shares
+    its base model's basis; one of a section or the track has its own; the identified B
+    (load model, damping: nothing of B's modes) shares B's."""
+    import copy
+
+    c = copy.deepcopy(config)
+    c["variants"] |= {
+        "A_t": {"base": "A", "train": {"l_s": 0.7}, "controller": {"kv": 20.0}},
+        "B_z": {"base": "B", "bridge": {"damping": {"zeta": 0.03}}},
+        "B_I": {"base": "B", "bridge": {"girder": {"I_vertical": 1.4}}},
+    }
+    variants, _ = cases.expand(c)
+    names = cases.basis_names(c, variants)
+    assert (names["A_t"], names["B_z"], names["B_I"], names["B_id"]) == ("A", "B", "B_I", "B")
+    assert names["A_cont"] == "A_cont" and names["A_id"] == "A_id"

@@ -125,6 +125,29 @@ def test_bad_config_is_refused_before_any_job(tmp_path, name):
     assert not (workdir / SMOKE_RESULTS).exists()
 
 
+def test_one_train_on_models_a_and_b_is_two_modal_jobs_not_four(tmp_path):
+    """Variants that change only the train (or the damping) run on their base model's basis:
+    a lighter-magnet train on A and B schedules the modal jobs of A and B alone, and a request
+    for a shared variant's own basis is refused naming the one it runs on."""
+    import re
+
+    workdir = scratch(tmp_path / "shared")
+    (workdir / "train.yaml").write_text(
+        "variants:\n  A_t: {base: A, train: {l_s: 0.7}}\n  B_t: {base: B, train: {l_s: 0.7}}\n"
+        "cases:\n  A_t_100: {model: A_t, speed_kmh: 100.0}\n"
+        "  B_t_100: {model: B_t, speed_kmh: 100.0}\n"
+    )
+    targets = [f"{SMOKE_RESULTS}/metrics/{c}.json" for c in ("A_t_100", "B_t_100")]
+    run = snakemake(workdir, "-n", *targets, *SMOKE, "train.yaml")
+    assert run.returncode == 0, run.stderr
+    jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", run.stdout, re.M))
+    assert jobs["modal"] == "2" and jobs["simulate"] == "2"
+    run = snakemake(workdir, "-n", f"{SMOKE_RESULTS}/modal/B_t.npz", *SMOKE, "train.yaml")
+    assert run.returncode != 0
+    assert f"'B_t' runs on the modal basis of 'B'" in run.stderr + run.stdout
+    assert f"ask for {SMOKE_RESULTS}/modal/B.npz" in run.stderr + run.stdout
+
+
 def test_target_that_is_not_a_case_is_named(tmp_path):
     workdir = scratch(tmp_path / "target")
     run = snakemake(workdir, "-n", f"{SMOKE_RESULTS}/sim/A_99.npz", *SMOKE)

@@ -26,7 +26,7 @@ if os.environ.get("PYTHONPATH", "").split(os.pathsep)[0] != _SRC_DIR:
 from maglev_bridge.interaction.timestep import job_memory_mb
 from maglev_bridge.pipeline.cases import case_sections as _case_sections, expand as expand_studies
 from maglev_bridge.pipeline.cases import identified_name, modal_sections, structure_length
-from maglev_bridge.pipeline.cases import variant_model
+from maglev_bridge.pipeline.cases import basis_names, variant_model
 from maglev_bridge.pipeline.cases import variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.cases import composite_rows
@@ -56,6 +56,14 @@ def res(path):
 
 VARIANTS, CASE_TABLE = expand_studies(config)  # model variants and every case, studies included
 MODELS = list(VARIANTS)
+BASES = basis_names(config, VARIANTS)  # variant -> the variant whose modal job it shares
+BASIS_MODELS = list(dict.fromkeys(BASES.values()))  # the modal jobs
+
+
+def basis(model):
+    """The modal basis file a model variant runs on (``cases.basis_names``)."""
+    return res(f"modal/{BASES[model]}.npz")
+
 TRACK_ROWS = track_parameter_rows(config, VARIANTS) if "track_parameters" in config.get(
     "studies", {}) else []
 CASES = list(CASE_TABLE)
@@ -190,7 +198,7 @@ CACHE_ONLY = {KERNEL}
 
 
 wildcard_constraints:
-    model="|".join(re.escape(m) for m in MODELS),
+    model="|".join(re.escape(m) for m in BASIS_MODELS),
     case="|".join(re.escape(c) for c in CASES),
 
 
@@ -255,7 +263,7 @@ def basis_modes(model):
     """Modes of a variant's basis, or MODES_BOUND while results/modal/{model}.npz is not made
     (or cannot be read)."""
     try:
-        with np.load(res(f"modal/{model}.npz")) as f:
+        with np.load(basis(model)) as f:
             return len(f["freq"])
     except Exception:  # not made yet, or unreadable: the job itself names the file
         return MODES_BOUND
@@ -279,7 +287,7 @@ def modal_mem_mb(wildcards):
 
 def case_modal(wildcards):
     """The modal basis a case runs on."""
-    return res(f"modal/{CASE_TABLE[wildcards.case]['model']}.npz")
+    return basis(CASE_TABLE[wildcards.case]["model"])
 
 
 def figure_stems(group):
@@ -346,7 +354,7 @@ def comparison_inputs(wildcards):
 def final_targets():
     """Every file `snakemake` (rule all) builds."""
     return [
-        *expand(res("modal/{model}.npz"), model=MODELS),
+        *expand(res("modal/{model}.npz"), model=BASIS_MODELS),
         *expand(res("tables/modes_{model}.csv"), model=list(PAPER)),
         res("tables/table2.csv"),
         *[res(f"figures/{stem}.{ext}") for stem in figure_stems("paper") for ext in ("png", "pdf")],
@@ -394,6 +402,15 @@ def refuse_target(kind, known, key):
         )
 
     return refuse
+
+
+def refuse_shared_basis(wildcards):
+    """Input function of rule shared_basis: a variant that shares another's modal basis has no
+    basis file of its own (``cases.basis_names``); the refusal names the one it runs on."""
+    raise ValueError(
+        f"model variant {wildcards.name!r} runs on the modal basis of {BASES[wildcards.name]!r} "
+        f"(the same structure, track and sections): ask for {basis(wildcards.name)}"
+    )
 
 
 def other_folders():

@@ -64,7 +64,7 @@ LOCAL_ID_MODEL = (CASE_TABLE[identified_case(config["paper"]["local_study_case"]
 
 rule local_study_identified:
     input:
-        modal=res(f"modal/{LOCAL_ID_MODEL}.npz"),
+        modal=basis(LOCAL_ID_MODEL) if HAS_IDENTIFIED else [],
         sim=lambda w: res(f"sim/{identified_case(config['paper']['local_study_case'])}.npz"),
         code=code("local_study"),
     output:

@@ -7,14 +7,14 @@ def study_rule(study):
     """(inputs, params) of a study's rule, by its kind (catalogue.KINDS)."""
     kind = STUDIES[study].kind
     if kind == "track_parameters":  # one basis per variant: the local band comes from it
-        return ({"modal": [res(f"modal/{r['variant']}.npz") for r in TRACK_ROWS],
+        return ({"modal": [basis(r["variant"]) for r in TRACK_ROWS],
                  "metrics": [res(f"metrics/{r['case']}.json") for r in TRACK_ROWS]},
                 {"variants": TRACK_ROWS})
     if kind == "composite":  # one basis per variant, and the reference model's
         spec, rows = config["studies"][study], composite_rows(config, study)
-        return ({"modal": [res(f"modal/{r['variant']}.npz") for r in rows],
+        return ({"modal": [basis(r["variant"]) for r in rows],
                  "metrics": [res(f"metrics/{r['case']}.json") for r in rows],
-                 "reference_modal": res(f"modal/{spec['reference']}.npz")},
+                 "reference_modal": basis(spec["reference"])},
                 {"variants": rows, "physical_range": spec["physical_range"]})
     inputs = {"metrics": expand(res("metrics/{case}.json"), case=study_cases(study))}
     if kind == "irregularity":

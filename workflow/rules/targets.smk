@@ -21,6 +21,16 @@ rule unknown_model:
         refuse_target("model variant", MODELS, "variants"),
 
 
+rule shared_basis:
+    output:
+        res("modal/{name}.npz"),
+        res("tables/modes_{name}.csv"),
+    wildcard_constraints:
+        name="|".join(re.escape(m) for m in MODELS if BASES[m] != m) or "(?!)",
+    input:
+        refuse_shared_basis,
+
+
 rule other_results_folder:
     output:
         "{folder}/{path}",

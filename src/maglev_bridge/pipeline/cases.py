@@ -22,6 +22,7 @@ config entries (variants and cases) plus one rule that collects their metrics.
 from __future__ import annotations
 
 import copy
+import json
 from typing import Any
 
 from ..catalogue import STUDIES
@@ -206,6 +207,19 @@ def modal_sections(config: dict[str, Any], variants: dict[str, dict], name: str)
     from ..structure.bridge import modal_inputs
 
     return modal_inputs(variant_model(config, variants, name))
+
+
+def basis_names(config: dict[str, Any], variants: dict[str, dict]) -> dict[str, str]:
+    """Variant -> the variant whose modal basis it runs on: the first (in ``variants`` order,
+    the models first) with the same ``modal_sections``. A basis is keyed by what shapes the
+    modes (structure, track, sections, mesh), never by the train, the controller or the
+    damping: variants that differ only there share one modal job."""
+    first: dict[str, str] = {}
+    out = {}
+    for name in variants:
+        key = json.dumps(modal_sections(config, variants, name), sort_keys=True, default=str)
+        out[name] = first.setdefault(key, name)
+    return out
 
 
 def structure_length(config: dict[str, Any], variants: dict[str, dict], name: str) -> float:
