@@ -144,7 +144,7 @@ def test_one_train_on_models_a_and_b_is_two_modal_jobs_not_four(tmp_path):
     assert jobs["modal"] == "2" and jobs["simulate"] == "2"
     run = snakemake(workdir, "-n", f"{SMOKE_RESULTS}/modal/B_t.npz", *SMOKE, "train.yaml")
     assert run.returncode != 0
-    assert f"'B_t' runs on the modal basis of 'B'" in run.stderr + run.stdout
+    assert "'B_t' runs on the modal basis of 'B'" in run.stderr + run.stdout
     assert f"ask for {SMOKE_RESULTS}/modal/B.npz" in run.stderr + run.stdout
 
 
