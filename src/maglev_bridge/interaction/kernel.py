@@ -3,10 +3,12 @@
 ``State`` is what a step advances, ``Model`` what stays fixed through a run, ``Chunk`` the
 position-dependent look-ups of a block of steps and ``History`` the histories kept every
 ``stride``-th step. Each step: the magnet-averaged shapes at the force points, the force-free
-Newmark predictors of modes and train and the free part of the observer step, then a fixed-point
-iteration of the magnet forces f_{n+1} (everything else is linear in them) through the gap,
-the observer, the current law (eq. 3) and the magnet law (eq. 6), until
-max |f^(k+1) - f^(k)| < tol; then the states are corrected from the converged forces.
+Newmark predictors of modes and train, the points' free motion (through the train's ``B``
+transposed: the kernel knows no module layout) and the free part of the observer step, then a
+fixed-point iteration of the point forces f_{n+1} (everything else is linear in them) through
+the gap, the observer, the gap law (eq. 3) and the magnet law (eq. 6), or for a spring-damper
+contact the gap law's force itself (``vehicle.contact``), until max |f^(k+1) - f^(k)| < tol;
+then the states are corrected from the converged forces.
 
 Speed: ``advance`` unpacks the named tuples once per chunk and hands each helper only the
 arrays it uses, in few buffers: numba counts a reference (an atomic add) per array per call,
