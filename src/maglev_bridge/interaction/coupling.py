@@ -67,7 +67,7 @@ def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[st
         damping_v=train.C,
         stiffness_v=train.K,
         acc_per_force=np.ascontiguousarray(vehicle.inverse @ train.B),
-        contact=np.ascontiguousarray(train.B.T),
+        contact=tuple(tuple(float(e) for e in row) for row in train.B.T),
         recorded=np.array([train.dofs.index(d) for d in train.recorded], dtype=np.int64),
         f0=train.static_force,
         gains=Gains(ctrl.i0, ctrl.kp, ctrl.kv, ctrl.ka, ctrl.ki, ctrl.k_m, ctrl.c0, ctrl.law),

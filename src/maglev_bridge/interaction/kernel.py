@@ -147,14 +147,13 @@ def free_contact_motion(contact, free_u, out):
     """out[0, j], out[1, j]: the free acceleration and displacement of every contact point
     j (module-major), sum_d contact[p, d] x[mod, d] over the module's DOFs (``contact``:
     ``Train.B`` transposed); once per step, the iterations add the trial forces' part."""
-    per_module = contact.shape[0]
+    per_module = len(contact)
     for j in range(out.shape[1]):
         mod, p = j // per_module, j % per_module
-        acc, disp = 0.0, 0.0
-        for d in range(contact.shape[1]):
-            e = contact[p, d]
-            acc += e * free_u[FREE_ACC, mod, d]
-            disp += e * free_u[FREE_DISP, mod, d]
+        row, acc, disp = contact[p], 0.0, 0.0
+        for d in range(len(row)):
+            acc += row[d] * free_u[FREE_ACC, mod, d]
+            disp += row[d] * free_u[FREE_DISP, mod, d]
         out[0, j], out[1, j] = acc, disp
 
 
@@ -167,13 +166,13 @@ def evaluate(law, contact, line, free_pt, obs_v, irr_n, gap_old, integral_old, a
     of ``w``. Returns max |df|."""
     bdt2, half_dt, g = law.bdt2, law.half_dt, law.gains
     q_obs, c0 = (law.q_gap, law.q_acc), g.c0
-    per_module = contact.shape[0]
+    per_module = len(contact)
     err = 0.0
     for j in range(len(guess)):
         mod, p = j // per_module, j % per_module
-        am_f = 0.0
-        for d in range(contact.shape[1]):
-            am_f += contact[p, d] * acc_f[mod, d]
+        row, am_f = contact[p], 0.0
+        for d in range(len(row)):  # a tuple's length: known when compiled, the loop unrolled
+            am_f += row[d] * acc_f[mod, d]
         am = free_pt[0, j] + am_f
         zm = free_pt[1, j] + bdt2 * am_f
         gap = c0 + line[j] + irr_n[j] - zm

@@ -73,7 +73,7 @@ class Model(NamedTuple):
     damping_v: np.ndarray  # (module DOFs, module DOFs)
     stiffness_v: np.ndarray  # (module DOFs, module DOFs)
     acc_per_force: np.ndarray  # (module DOFs, points per module) accelerations per unit force
-    contact: np.ndarray  # (points per module, module DOFs) DOFs -> point's vertical motion, B^T
+    contact: tuple  # rows of B^T per point of a module, tuples: their length is compiled in
     recorded: np.ndarray  # (2,) int: the DOFs kept as body_acc and frame_acc
     f0: float  # static force per point [N]
     gains: Gains
