@@ -3,9 +3,10 @@ reference outputs with tolerances (``tests/contracts/*.yaml``), run through the 
 FE modal basis and coupled loop and compared.
 
 ``sprung_mass``: one mass on a spring and dashpot whose lower end rides on the structure
-(``vehicle.contact.SpringContact``), over a simply supported Euler-Bernoulli span built by
-``structure.bridge`` (one girder line, no track, rigid bearings, no damping) at a constant
-speed, entering from a rigid approach in static equilibrium. Quantities:
+(``vehicle.registry.sprung_mass``, the config's vehicle type of that name), over a simply
+supported Euler-Bernoulli span built by ``structure.bridge`` (one girder line, no track, rigid
+bearings, no damping) at a constant speed, entering from a rigid approach in static
+equilibrium. Quantities:
 ``midspan_defl_max`` (downward), ``midspan_defl_mass_at_midspan`` and
 ``midspan_defl_mass_leaving`` (interpolated at the mass's arrival at L / 2 and L),
 ``mass_acc_max`` (largest |acceleration| while on the span), ``contact_force_max`` /
@@ -22,8 +23,7 @@ import numpy as np
 import yaml
 
 from ..errors import ParameterError
-from ..vehicle.contact import SpringContact
-from ..vehicle.train import Train
+from ..vehicle.registry import sprung_mass
 
 KEYS = {"name", "source", "structure", "vehicle", "g", "speed_kmh", "start", "reference"}
 STRUCTURE = {"span", "E", "I", "mass"}
@@ -67,32 +67,6 @@ def load(path: str | Path) -> dict[str, Any]:
             raise ParameterError(f"{where}: reference.{name}", "needs value and one of rel, abs")
         _exact(f"{where}: reference.{name}", ref, {"value", *tol})
     return c
-
-
-def sprung_mass(vehicle: dict[str, Any], g: float) -> tuple[Train, SpringContact]:
-    """A rigid body on springs whose lower ends ride on the structure, and their spring-damper
-    law: one contact (DOF z, upward) or, with ``axle_spacing`` s and ``pitch_inertia`` J, two
-    at +-s/2 from the centre of mass (DOFs z and theta, nose-up; the front contact first, at
-    the vehicle's nose), each carrying half the weight."""
-    mass, weight = vehicle["mass"], vehicle["mass"] * g
-    if "axle_spacing" in vehicle:
-        half = vehicle["axle_spacing"] / 2
-        offsets = np.array([half, -half])
-        M, B, dofs = (
-            np.diag([mass, vehicle["pitch_inertia"]]),
-            np.vstack([np.ones(2), offsets]),
-            ("z", "theta"),
-        )
-    else:
-        half, offsets, M, B, dofs = 0.0, np.zeros(1), np.array([[mass]]), np.ones((1, 1)), ("z",)
-    n_dof = len(dofs)
-    train = Train(
-        M=M, C=np.zeros((n_dof, n_dof)), K=np.zeros((n_dof, n_dof)), B=B, point_offsets=offsets,
-        module_offsets=np.array([-half]), module_pitch=2 * half, magnet_length=0.0,
-        static_force=weight / len(offsets), dofs=dofs, recorded=("z", dofs[-1]),
-    )  # fmt: skip
-    law = SpringContact(vehicle["stiffness"], vehicle["damping"], weight / len(offsets))
-    return train, law
 
 
 def span_config(config: dict[str, Any], structure: dict[str, Any]) -> dict[str, Any]:

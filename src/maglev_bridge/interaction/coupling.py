@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from ..structure.track import ModalTrack
+from ..vehicle.contact import LINEAR
 from ..vehicle.control import Controller
 from ..vehicle.train import Train
 from . import timestep
@@ -75,8 +76,8 @@ def kernel_model(track: ModalTrack, train: Train, ctrl: Controller, sim: dict[st
         Q_obs=Q_obs,
         tol=sim["tolerance"] * train.static_force,
         max_iterations=sim["max_iterations"],
-        gap_lo=sim["gap_limits"][0],
-        gap_hi=sim["gap_limits"][1],
+        gap_lo=ctrl.gap_range(sim["gap_limits"])[0],
+        gap_hi=ctrl.gap_range(sim["gap_limits"])[1],
         stride=int(sim.get("output_stride", 1)),
     )
 
@@ -137,7 +138,13 @@ def _failure(status: int, name: str, t: float, err: float, state: State, sim, ct
             f"{ctrl.ka:g} A s^2/m the current follows a gap step that hard: lower the gains, "
             f"or simulation.dt, or raise simulation.max_iterations"
         )
-    g, (lo, hi) = state.gap, sim["gap_limits"]
+    g, (lo, hi) = state.gap, ctrl.gap_range(sim["gap_limits"])
+    if ctrl.law == LINEAR:
+        return (
+            f"case {name}: a contact spring unloaded near t = {t:.4f} s (relative "
+            f"displacement below {lo * 1e3:.3f} mm; last accepted {g.min() * 1e3:.3f} mm): "
+            "the vehicle lost contact, which a spring-damper contact cannot model"
+        )
     return (
         f"case {name}: gap left [{lo * 1e3:.1f}, {hi * 1e3:.1f}] mm near t = {t:.4f} s "
         f"(last accepted gaps {g.min() * 1e3:.3f}-{g.max() * 1e3:.3f} mm): levitation lost"

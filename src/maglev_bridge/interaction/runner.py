@@ -1,10 +1,11 @@
 """One coupled run from a modal basis, a case and the config sections: the only place a run is
 assembled (the ``simulate`` stage, the sample batches of identification and UQ, the tests).
 
-``sections`` holds ``bridge``, ``track``, ``train``, ``electromagnet``, ``controller``,
-``simulation``, ``modal`` (``residual.run_modal``) and, for a case with ``irregularity_seed``,
-``irregularity``. The run is refused (``SimulationError``) when the linearised coupled system
-with the train frozen on the structure's centre is unstable, before any step is taken.
+``sections`` holds ``bridge``, ``track``, the vehicle's (``vehicle`` and, for EMS modules,
+``train``, ``electromagnet``, ``controller``: ``vehicle.registry``), ``simulation``, ``modal``
+(``residual.run_modal``) and, for a case with ``irregularity_seed``, ``irregularity``. The
+run is refused (``SimulationError``) when the linearised coupled system with the train frozen
+on the structure's centre is unstable, before any step is taken.
 """
 
 from __future__ import annotations
@@ -19,8 +20,8 @@ from ..structure.classify import select_modes
 from ..structure.residual import run_modal
 from ..structure.shapes import loaded_line
 from ..structure.track import modal_track
-from ..vehicle.control import build_controller, check_authority
-from ..vehicle.train import build_train
+from ..vehicle import registry
+from ..vehicle.control import check_authority
 from . import irregularity, timestep
 from .coupling import SimulationError, simulate
 from .stability import coupled_poles
@@ -31,9 +32,10 @@ SECTIONS = ("bridge", "track", "train", "electromagnet", "controller", "simulati
 
 
 def run_sections(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
-    """The config sections a coupled run reads (``irregularity`` only for a seeded case; of
-    ``modal`` only ``truncation``: the basis is made)."""
-    return {k: config[k] for k in SECTIONS if k in config} | modal_section(config)
+    """The config sections a coupled run of the paper's train reads (``irregularity`` only
+    for a seeded case; of ``modal`` only ``truncation``: the basis is made)."""
+    own = {k: config[k] for k in SECTIONS if k in config}
+    return own | {"vehicle": {"type": registry.EMS}} | modal_section(config)
 
 
 def modal_section(config: dict[str, Any]) -> dict[str, dict[str, Any]]:
@@ -80,7 +82,9 @@ def _guard(name, case, sim, freq, sections, train, length) -> timestep.RunSize:
     exceed ``simulation.memory_limit`` (``timestep``), before any step is taken."""
     guard = sim["dt_guard"]
     key = f"cases.{name}.dt" if "dt" in case else "simulation.dt"
-    bounds = [timestep.observer_limit(sections["controller"]["observer"]["omega"], guard)]
+    bounds = []
+    if registry.is_magnet(sections):  # a passive contact has no observer
+        bounds.append(timestep.observer_limit(sections["controller"]["observer"]["omega"], guard))
     if len(freq):
         bounds.append(timestep.mode_limit(float(freq.max()), guard))
     problems = timestep.check(sim["dt"], key, bounds)
@@ -110,7 +114,7 @@ def _stability(train, ctrl, track) -> dict[str, Any]:
 
 def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -> dict[str, Any]:
     """What a run records next to its histories (the npz ``meta``)."""
-    bridge, em, iters = sections["bridge"], sections["electromagnet"], history.iterations[1:]
+    bridge, iters = sections["bridge"], history.iterations[1:]
     track_read = "track" in sections  # a model without F-rail does not read it
     return {
         "case": name,
@@ -134,15 +138,17 @@ def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -
         "point_offsets": train.point_offsets,
         "module_offsets": train.module_offsets,
         "irregularity_seed": case.get("irregularity_seed"),
-        "load_model": em["load_model"],
+        "load_model": registry.load_model(sections),
         "truncation": case_truncation(case, sections),
         "residual_shapes": int(track.residual_table.shape[1]),
         "pseudo_modes": track.n_pseudo,
         "freq_pseudo_modes": track.omega[len(track.modes) :] / (2 * np.pi),
         "config": {
-            "train": sections["train"],
-            "electromagnet": em,
-            "controller": sections["controller"],
+            **{
+                k: sections[k]
+                for k in ("vehicle", *registry.SECTIONS[registry.EMS])
+                if k in sections
+            },
             "simulation": sim,
             "damping": bridge["damping"],
             **{k: sections["track"][k] for k in ("fastener_damping", "rail_ends") if track_read},
@@ -169,17 +175,17 @@ def run_case(
     name: str = "case",
 ) -> tuple[History, dict[str, Any]]:
     """(histories, meta) of one coupled run; see the module docstring."""
-    bridge, em = sections["bridge"], sections["electromagnet"]
-    train = build_train(sections["train"])
-    ctrl = build_controller(em, sections["controller"], train.static_force)
+    bridge, load_model = sections["bridge"], registry.load_model(sections)
+    train, ctrl = registry.build(sections)
     sim = _simulation(case, sections, basis)
-    check_authority(ctrl, sim["gap_limits"][0])
+    if registry.is_magnet(sections):
+        check_authority(ctrl, sim["gap_limits"][0])
     fastener = sections["track"]["fastener_damping"] if basis["springs"].size else 0.0
     modes = case_modes(basis, case)
     truncation = case_truncation(case, sections)
     track = modal_track(
         basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"],
-        load_model=em["load_model"], fastener_damping=fastener,
+        load_model=load_model, fastener_damping=fastener,
         truncation=truncation,
         augmented_f_max=sections["modal"]["augmented_f_max"] if truncation == "augmented" else 0.0,
     )  # fmt: skip
@@ -190,7 +196,7 @@ def run_case(
         "system %s, "
         "least-damped mode %.2f Hz with damping ratio %.2f %%",
         name, case["model"], case["speed_kmh"], len(modes),
-        int(np.sum(basis["kind"][modes] == "local")), track.n_pseudo, em["load_model"],
+        int(np.sum(basis["kind"][modes] == "local")), track.n_pseudo, load_model,
         "stable" if stability["stable"] else "UNSTABLE",
         stability["least_damped_freq_hz"], 100 * stability["least_damped_zeta"],
     )  # fmt: skip

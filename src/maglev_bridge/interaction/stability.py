@@ -10,7 +10,9 @@ downward on the track (-P^T df) and upward on the frames (B df):
     c_hat' = v_hat + h1 (G X - c_hat),   v_hat' = -E_a X'' + h2 (G X - c_hat),   s' = G X,
 
 G = [P, -E], E_a = [0, E]. The first-order state (X, X', c_hat, v_hat[, s]) gives the poles.
-With no bridge modes this is the controller on a rigid guideway (derivations §7.4).
+With no bridge modes this is the controller on a rigid guideway (derivations §7.4). A passive
+contact (``contact.SpringContact``) has no observer: df = k dc + c dc', so
+M X'' + (C - c F G) X' + (K - k F G) X = 0 and the state is (X, X').
 A module whose force points are all off the structure (P rows zero) is decoupled from the
 bridge and from the other modules, so its poles are those of one module on a rigid guideway:
 ``coupled_poles`` solves the modules on the structure together with the modes, and one module
@@ -24,6 +26,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from ..vehicle.contact import LINEAR, SpringContact
 from ..vehicle.control import Controller
 from ..vehicle.train import Train
 
@@ -41,20 +44,28 @@ class Poles:
 
     @property
     def stable(self) -> bool:
-        """Every pole decays: real parts below zero, beyond round-off (``marginal``)."""
-        return self.max_real < 0.0 and not self.marginal
+        """No pole grows: real parts below zero, or zero to round-off for an oscillatory pole
+        (an undamped, bounded oscillation: a passive vehicle on an undamped span), and no pole
+        at zero (``marginal``)."""
+        return self.max_real <= MARGINAL * self._scale and not self.marginal
 
     @property
     def marginal(self) -> bool:
-        """A rightmost pole at zero to round-off (``MARGINAL`` of the largest |lambda|): a
-        motion nothing restores, neither growing nor decaying."""
-        scale = float(np.abs(self.eigenvalues).max(initial=1.0))
-        return abs(self.max_real) <= MARGINAL * scale
+        """A pole at zero to round-off (``MARGINAL`` of the largest |lambda|) in real and
+        imaginary part: a motion nothing restores, neither growing nor decaying."""
+        tol = MARGINAL * self._scale
+        lam = self.eigenvalues
+        return bool(np.any((np.abs(lam.real) <= tol) & (np.abs(lam.imag) <= tol)))
+
+    @property
+    def _scale(self) -> float:
+        return float(np.abs(self.eigenvalues).max(initial=1.0))
 
     def verdict(self) -> str:
         """What a refusal says: marginal, or the growing pole's frequency and growth rate."""
         right = self.eigenvalues[int(np.argmax(self.eigenvalues.real))]
         if self.marginal:
+            right = self.eigenvalues[int(np.argmin(np.abs(self.eigenvalues)))]  # the zero pole
             return (
                 f"the linearised coupled system is marginally stable: a pole at "
                 f"{right.real:+.1e} 1/s, zero to round-off (a motion nothing restores: check the "
@@ -70,7 +81,7 @@ class Poles:
 
 def state_matrix(
     train: Train,
-    ctrl: Controller,
+    ctrl: Controller | SpringContact,
     P: np.ndarray | None = None,
     omega: np.ndarray | None = None,
     damping: np.ndarray | None = None,
@@ -89,6 +100,8 @@ def state_matrix(
     M = block_diag(np.eye(n_q), np.kron(np.eye(n_mod), train.M))
     C = block_diag(damping if n_q else np.zeros((0, 0)), np.kron(np.eye(n_mod), train.C))
     K = block_diag(np.diag(omega**2) if n_q else np.zeros((0, 0)), np.kron(np.eye(n_mod), train.K))
+    if ctrl.law == LINEAR:
+        return _passive(M, C - ctrl.c * F @ G, K - ctrl.k * F @ G)
     g = ctrl.force_gains()
     Mt_inv = np.linalg.inv(M + g["acc"] * F @ Ea)
     n_x = n_q + train.M.shape[0] * n_mod
@@ -118,6 +131,13 @@ def state_matrix(
     return A
 
 
+def _passive(M: np.ndarray, C: np.ndarray, K: np.ndarray) -> np.ndarray:
+    """[[0, I], [-M^-1 K, -M^-1 C]]: the state matrix of M X'' + C X' + K X = 0."""
+    n = M.shape[0]
+    Minv = np.linalg.inv(M)
+    return np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ K, -Minv @ C]])
+
+
 def block_diag(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """[[a, 0], [0, b]] (scipy.linalg.block_diag of two blocks, without importing scipy)."""
     out = np.zeros((a.shape[0] + b.shape[0], a.shape[1] + b.shape[1]))
@@ -127,7 +147,7 @@ def block_diag(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def coupled_poles(
     train: Train,
-    ctrl: Controller,
+    ctrl: Controller | SpringContact,
     P: np.ndarray | None = None,
     omega: np.ndarray | None = None,
     damping: np.ndarray | None = None,

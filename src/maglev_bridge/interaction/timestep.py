@@ -83,7 +83,7 @@ def case_messages(
     taken as the case's or the basis's cut-off frequency, or with ``modal.truncation:
     augmented`` the pseudo-modes' (``modal.augmented_f_max``; not for a case that selects its
     modes, which runs without the correction); ``observers`` maps a case to its variant's
-    observer bandwidth [rad/s] (default: the base config's)."""
+    observer bandwidth [rad/s] (default: the base config's; None: no observer)."""
     sim, guard, modal = config["simulation"], config["simulation"]["dt_guard"], config["modal"]
     out: list[str] = []
     for name, case in cases.items():
@@ -92,11 +92,10 @@ def case_messages(
             f_top = max(f_top, modal["augmented_f_max"])
         stride = case.get("output_stride", sim["output_stride"])
         omega = (observers or {}).get(name, config["controller"]["observer"]["omega"])
-        bounds = [
-            mode_limit(f_top, guard),
-            observer_limit(omega, guard),
-            output_limit(config["metrics"]["lowpass"], stride, guard),
-        ]
+        lowpass = config["metrics"]["lowpass"]
+        bounds = [mode_limit(f_top, guard), output_limit(lowpass, stride, guard)]
+        if omega is not None:  # None: a passive vehicle, no observer
+            bounds.insert(1, observer_limit(omega, guard))
         key = f"cases.{name}.dt" if "dt" in case else "simulation.dt"
         out += check(case.get("dt", sim["dt"]), key, bounds)
     return list(dict.fromkeys(out))

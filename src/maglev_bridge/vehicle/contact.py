@@ -61,6 +61,13 @@ class SpringContact:
     def kv(self) -> float:
         return self.c
 
+    def gap_range(self, limits: tuple[float, float]) -> tuple[float, float]:
+        """The relative displacements the run accepts: down to an unloaded spring, d = -f0 / k
+        (below it the contact would pull: the vehicle has lifted off); ``limits``, the magnets'
+        ``simulation.gap_limits``, do not apply."""
+        del limits
+        return -self.f0 / self.k, float("inf")
+
     def observer_step(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """The backward difference as x_1 = P x_0 + Q (y_0 + y_1), y = (d, a): d_hat_1 =
         -d_hat_0 + d_0 + d_1 = d_1 and d'_1 = (d_0 + d_1) / dt - (2 / dt) d_hat_0."""

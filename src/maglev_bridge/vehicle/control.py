@@ -70,6 +70,10 @@ class Controller:
         """The coil current at rest [A]."""
         return self.i0
 
+    def gap_range(self, limits: tuple[float, float]) -> tuple[float, float]:
+        """The gaps the run accepts: ``simulation.gap_limits``."""
+        return limits[0], limits[1]
+
     def observer_matrices(self) -> tuple[np.ndarray, np.ndarray]:
         """x' = A x + B y with x = (c_hat, v_hat), y = (c, a)."""
         A = np.array([[-self.h1, 1.0], [-self.h2, 0.0]])

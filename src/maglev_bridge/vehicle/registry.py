@@ -1,0 +1,76 @@
+"""Vehicles as config entries: the types of ``vehicles.<name>.type`` and what each builds.
+
+A coupled run reads its vehicle from its sections (``pipeline.cases.case_sections``): the
+entry's ``type`` under ``vehicle`` and, by type,
+
+* ``ems_modules``: levitation modules on air springs with gap-controlled electromagnets
+  (``train.build_train``, ``control.build_controller``) from the sections ``train``,
+  ``electromagnet`` and ``controller`` (``SECTIONS``: the config's, the entry's overrides
+  merged by ``pipeline.cases.vehicle_sections``);
+* ``sprung_mass``: a passive rigid body on spring-dampers whose lower ends ride on the
+  structure (Yang & Yau 1997): one contact, or two at +-axle_spacing / 2 with a pitch
+  inertia (``sprung_mass``, ``contact.SpringContact``); its parameters are the entry's own.
+
+``build(sections)`` gives the kernel's vehicle: the module matrices (``train.Train``) and the
+contact law of every point (a magnet controller or a spring-damper).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .contact import SpringContact
+from .control import Controller, build_controller
+from .train import G_ACC, Train, build_train
+
+EMS, SPRUNG = "ems_modules", "sprung_mass"
+SECTIONS = {EMS: ("train", "electromagnet", "controller"), SPRUNG: ()}  # config sections read
+TYPES = tuple(SECTIONS)
+
+
+def sprung_mass(vehicle: dict[str, Any], g: float = G_ACC) -> tuple[Train, SpringContact]:
+    """A rigid body on springs whose lower ends ride on the structure, and their spring-damper
+    law: one contact (DOF z, upward) or, with ``axle_spacing`` s and ``pitch_inertia`` J, two
+    at +-s/2 from the centre of mass (DOFs z and theta, nose-up; the front contact first, at
+    the vehicle's nose), each carrying half the weight."""
+    mass, weight = vehicle["mass"], vehicle["mass"] * g
+    if "axle_spacing" in vehicle:
+        half = vehicle["axle_spacing"] / 2
+        offsets = np.array([half, -half])
+        M, B, dofs = (
+            np.diag([mass, vehicle["pitch_inertia"]]),
+            np.vstack([np.ones(2), offsets]),
+            ("z", "theta"),
+        )
+    else:
+        half, offsets, M, B, dofs = 0.0, np.zeros(1), np.array([[mass]]), np.ones((1, 1)), ("z",)
+    n_dof = len(dofs)
+    train = Train(
+        M=M, C=np.zeros((n_dof, n_dof)), K=np.zeros((n_dof, n_dof)), B=B, point_offsets=offsets,
+        module_offsets=np.array([-half]), module_pitch=2 * half, magnet_length=0.0,
+        static_force=weight / len(offsets), dofs=dofs, recorded=("z", dofs[-1]),
+    )  # fmt: skip
+    law = SpringContact(vehicle["stiffness"], vehicle["damping"], weight / len(offsets))
+    return train, law
+
+
+def build(sections: dict[str, Any]) -> tuple[Train, Controller | SpringContact]:
+    """(module matrices, contact law) of the vehicle of a run's ``sections``."""
+    kind = sections["vehicle"]["type"]
+    if kind == SPRUNG:
+        return sprung_mass(sections["vehicle"])
+    train = build_train(sections["train"])
+    return train, build_controller(sections["electromagnet"], sections["controller"],
+                                   train.static_force)  # fmt: skip
+
+
+def load_model(sections: dict[str, Any]) -> str:
+    """How a point loads the structure (``electromagnet.load_model``); a contact: a point."""
+    return sections["electromagnet"]["load_model"] if "electromagnet" in sections else "point"
+
+
+def is_magnet(sections: dict[str, Any]) -> bool:
+    """The vehicle levitates on gap-controlled magnets (it has a controller and observer)."""
+    return sections["vehicle"]["type"] == EMS
