@@ -89,6 +89,17 @@ modal:
   fig06_f_max: 100.0            # Hz; published: paper Fig. 6, "modal distribution of model A within 100 Hz"
   fig13_wavelengths: [7.2, 6.0, 4.2]   # m; published: paper Fig. 13 / Table 2
   table2_wavelengths: [12.0, 9.6, 7.2, 6.0, 4.8, 4.2]   # m; assumed: the six local modes of Table 2 (values lost): the three named in the text and three longer ones
+vehicle: changsha               # -; assumed: the paper's train runs every case that names no vehicle (an entry of vehicles)
+vehicles:                       # what crosses the structures: a type (maglev_bridge.vehicle.registry) and its parameters (README "Vehicles")
+  changsha: {type: ems_modules}   # published: the paper's Changsha line 3-car train, the sections train, electromagnet and controller as they stand
+  beijing_s1:                   # the Beijing Line S1 LMS train (CRRC Tangshan); only what differs from changsha
+    type: ems_modules           # -; published: EMS levitation modules on the same LMS technology as changsha's (China Daily, 15 June 2017)
+    train:
+      n_vehicles: 6             # -; published: "has six cars" (China Daily, 15 June 2017, Beijing Line S1)
+      module_pitch: 3.0         # m; inferred: "each car is 15 meters long" (beijingholiday.com, Beijing Line S1) / 5 modules, contiguous as changsha's
+      l_s: 0.75                 # m; inferred: four contiguous magnets fill the 3.0 m pitch, as changsha's (derivations §10)
+  yang_yau: {type: sprung_mass, mass: 5750.0, stiffness: 1.595e+6, damping: 0.0}   # published: the sprung mass of Yang & Yau (1997), J. Struct. Eng. (tests/contracts/yang_yau_1997.yaml)
+
 train:                          # Table 1 is lost: every value inferred (derivations §5); 3 cars x 5 modules
   n_vehicles: 3                 # -; published: Changsha line 3-car train (derivations §5, ecns.cn)
   modules_per_vehicle: 5        # -; published: paper §LMS maglev train model, "five pairs of suspension frames for each vehicle"

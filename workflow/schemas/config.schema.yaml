@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: maglev-bridge configuration (SI units; see workflow/config/config.yaml for sources)
 type: object
 additionalProperties: false
-required: [structures, models, bridge, track, modal, train, electromagnet, controller, simulation, cases, metrics, paper, irregularity]
+required: [structures, models, bridge, track, modal, vehicle, vehicles, train, electromagnet, controller, simulation, cases, metrics, paper, irregularity]
 
 $defs:
   pos: {type: number, exclusiveMinimum: 0}
@@ -180,6 +180,39 @@ properties:
       fig13_wavelengths: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "local-mode wavelengths drawn in Fig. 13 [m]"}
       table2_wavelengths: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "local-mode wavelengths listed in Table 2 [m]"}
 
+  vehicle: {type: string, description: "the vehicle of a case without its own vehicle key (an entry of vehicles)"}
+  vehicles:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    description: "what crosses the structures, by type (maglev_bridge.vehicle.registry)"
+    additionalProperties:
+      type: object
+      required: [type]
+      properties:
+        type: {enum: [ems_modules, sprung_mass], description: "ems_modules: levitation modules on gap-controlled electromagnets; sprung_mass: a passive mass on spring-dampers riding on the structure"}
+      allOf:
+        - if: {properties: {type: {const: ems_modules}}}
+          then:
+            additionalProperties: false
+            properties:
+              type: {}
+              train: {type: object, description: "overrides of the train section (same keys)"}
+              electromagnet: {type: object, description: "overrides of the electromagnet section (same keys)"}
+              controller: {type: object, description: "overrides of the controller section (same keys)"}
+        - if: {properties: {type: {const: sprung_mass}}}
+          then:
+            additionalProperties: false
+            required: [mass, stiffness, damping]
+            dependentRequired: {axle_spacing: [pitch_inertia], pitch_inertia: [axle_spacing]}
+            properties:
+              type: {}
+              mass: {type: number, minimum: 1, maximum: 1.0e+6, description: "sprung mass [kg]"}
+              stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+10, description: "suspension stiffness of each contact [N/m]"}
+              damping: {type: number, minimum: 0, maximum: 1.0e+8, description: "suspension damping of each contact [N s/m]"}
+              axle_spacing: {type: number, exclusiveMinimum: 0, maximum: 100, description: "distance between the two contacts of a two-axle body [m] (with pitch_inertia)"}
+              pitch_inertia: {type: number, exclusiveMinimum: 0, maximum: 1.0e+8, description: "pitch inertia about the centre of mass of a two-axle body [kg m^2] (with axle_spacing)"}
+
   train:
     type: object
     additionalProperties: false
@@ -265,6 +298,7 @@ properties:
       required: [model, speed_kmh]
       properties:
         model: {type: string, description: "a model (an entry of models) or a model variant"}
+        vehicle: {type: string, description: "the vehicle (an entry of vehicles; default: the config's vehicle)"}
         irregularity_seed: {type: integer, minimum: 0, description: "run on a random guideway profile with this seed"}
         speed_kmh: {type: number, minimum: 1, maximum: 600, description: "running speed [km/h]"}
         local_wavelengths: {type: array, items: {type: number, exclusiveMinimum: 0}, description: "keep only the global modes plus the local modes nearest to these wavelengths [m]"}

@@ -233,13 +233,17 @@ def structure_length(config: dict[str, Any], variants: dict[str, dict], name: st
 
 
 def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict) -> dict:
-    """Every section a coupled run of ``case`` reads (``runner.run_case``): ``track`` only
-    for a model with the F-rail, ``irregularity`` only for a case with ``irregularity_seed``."""
+    """Every section a coupled run of ``case`` reads (``runner.run_case``): its vehicle's
+    (``vehicle_sections``), ``track`` only for a model with the F-rail, ``irregularity`` only
+    for a case with ``irregularity_seed``."""
     from ..structure.bridge import with_track
     from ..structure.residual import run_modal
 
     sections = variant_sections(config, variants, case["model"])
     entry = config["models"][sections.pop("base")]
+    for key in VEHICLE_SECTIONS:  # the vehicle's, from its entry (vehicle_sections)
+        del sections[key]
+    sections |= vehicle_sections(config, case_vehicle(config, case), variants[case["model"]])
     if not with_track(entry):
         del sections["track"]  # a model without F-rail reads no track section
     sections["simulation"] = config["simulation"]
@@ -247,6 +251,29 @@ def case_sections(config: dict[str, Any], variants: dict[str, dict], case: dict)
     if case.get("irregularity_seed") is not None:
         sections["irregularity"] = config["irregularity"]
     return sections
+
+
+def case_vehicle(config: dict[str, Any], case: dict[str, Any]) -> str:
+    """The vehicle entry a case runs: its own ``vehicle`` or the config's ``vehicle``."""
+    return case.get("vehicle", config["vehicle"])
+
+
+def vehicle_sections(
+    config: dict[str, Any], name: str, variant: dict[str, Any] | None = None
+) -> dict[str, Any]:
+    """The sections of the vehicle ``name`` of ``vehicles``: ``vehicle``, the entry's type and
+    own parameters, and the config sections its type reads (``vehicle.registry.SECTIONS``:
+    ``ems_modules``' train, electromagnet and controller), each with the entry's overrides and
+    then ``variant``'s (a model variant's entry) merged."""
+    from ..vehicle.registry import SECTIONS
+
+    entry, variant = config["vehicles"][name], variant or {}
+    own = SECTIONS[entry["type"]]
+    out = {k: merge(merge(config[k], entry.get(k, {})), variant.get(k, {})) for k in own}
+    return out | {"vehicle": {k: v for k, v in entry.items() if k not in own}}
+
+
+VEHICLE_SECTIONS = ("train", "electromagnet", "controller")  # what a vehicle entry may override
 
 
 def track_parameter_variants(config: dict[str, Any], s: dict[str, Any]) -> dict[str, dict]:

@@ -160,6 +160,10 @@ def cmd_list(args: argparse.Namespace) -> int:
         built = f"structure {m['structure']}" if "structure" in m else f"basis {m['basis']}"
         print(f"  {name:<12} {built}, track {m['track']}")
     print("variants:", ", ".join(v for v in variants if v not in config["models"]) or "-")
+    print("vehicles:")
+    for name, v in config["vehicles"].items():
+        default = " (the default)" if name == config["vehicle"] else ""
+        print(f"  {name:<12} {v['type']}{default}")
     print("cases:")
     for name, c in cases.items():
         extra = {k: v for k, v in c.items() if k not in ("model", "speed_kmh")}
@@ -364,7 +368,7 @@ def parser() -> argparse.ArgumentParser:
     with_config(s)
     s.add_argument("--out", help=f"npz to write (default {RUN_DIR}/CASE.npz; metrics beside it)")
     s.set_defaults(func=cmd_run)
-    s = sub.add_parser("list", help="structures, models, variants, cases, studies, figures")
+    s = sub.add_parser("list", help="structures, models, variants, vehicles, cases, studies, ...")
     with_config(s)
     s.set_defaults(func=cmd_list)
     s = sub.add_parser("show", help="an npz's meta and channels, a metrics file as a table")

@@ -108,20 +108,22 @@ def schema_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) ->
 
 
 def variant_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> list[str]:
-    """Schema violations of every model variant of the ``variants`` section: each base section
-    merged with the variant's overrides is validated like the base (unknown keys refused), and
-    the message names the key inside the variant (``variants.A_x.bridge.dampng``)."""
-    from .cases import VARIANT_SECTIONS, merge
+    """Schema violations of every model variant of ``variants`` and every vehicle of
+    ``vehicles`` with sections of its own: each base section merged with the entry's
+    overrides is validated like the base (unknown keys refused), and the message names the
+    key inside the entry (``variants.A_x.bridge.dampng``, ``vehicles.s1.train.l_s``)."""
+    from .cases import VARIANT_SECTIONS, VEHICLE_SECTIONS, merge
 
     out = []
-    for name, v in config.get("variants", {}).items():
-        own = [k for k in VARIANT_SECTIONS if isinstance(v.get(k), dict)]
-        trial = config | {k: merge(config[k], v[k]) for k in own}
-        out += [
-            _message(e, ("variants", name))
-            for e in _errors(trial, schema_path)
-            if e.absolute_path and e.absolute_path[0] in own
-        ]
+    for where, keys in (("variants", VARIANT_SECTIONS), ("vehicles", VEHICLE_SECTIONS)):
+        for name, v in config.get(where, {}).items():
+            own = [k for k in keys if isinstance(v.get(k), dict)]
+            trial = config | {k: merge(config[k], v[k]) for k in own}
+            out += [
+                _message(e, (where, name))
+                for e in _errors(trial, schema_path)
+                if e.absolute_path and e.absolute_path[0] in own
+            ]
     return out
 
 
@@ -159,7 +161,8 @@ def _case_messages(config: dict[str, Any]) -> list[str]:
 
 def _model_references(config: dict[str, Any]) -> list[str]:
     """Every model's structure must be an entry of ``structures``, every variant's base and
-    every study's model an entry of ``models`` (the track-parameter study's with the F-rail)."""
+    every study's model an entry of ``models`` (the track-parameter study's with the F-rail),
+    the default ``vehicle`` an entry of ``vehicles``."""
     models, structures = config["models"], config["structures"]
     bad = [msg for m, e in models.items() for msg in _model_entry_messages(m, e, structures)]
     bad += [
@@ -178,6 +181,11 @@ def _model_references(config: dict[str, Any]) -> list[str]:
                     for m in ([value] if key != "models" else value)
                     if m not in known
                 ]
+    if config["vehicle"] not in config["vehicles"]:
+        bad.append(
+            f"config key 'vehicle': {config['vehicle']!r} is not an entry of vehicles "
+            f"(known: {sorted(config['vehicles'])})"
+        )
     tp = config.get("studies", {}).get("track_parameters")
     if tp and tp["model"] in models and models[tp["model"]]["track"] != "f_rail":
         bad.append(
@@ -221,13 +229,20 @@ def _references(
     config: dict[str, Any], variants: dict[str, dict], expanded: dict[str, dict]
 ) -> list[str]:
     """Cases used by the ``paper`` section must exist (in ``cases`` or made by a study), and
-    every case's model must be a model or a study's model variant."""
+    every case's model must be a model or a study's model variant, its vehicle an entry of
+    ``vehicles``."""
     cases = set(expanded)
     bad_models = [
         f"config key 'cases.{c}.model': {v['model']!r} is not a model variant "
         f"(known: {sorted(variants)})"
         for c, v in expanded.items()
         if v["model"] not in variants
+    ]
+    bad_models += [
+        f"config key 'cases.{c}.vehicle': {v['vehicle']!r} is not an entry of vehicles "
+        f"(known: {sorted(config['vehicles'])})"
+        for c, v in expanded.items()
+        if v.get("vehicle", config["vehicle"]) not in config["vehicles"]
     ]
     paper = config.get("paper", {})
     used = {f"paper.cases.{k}": v for k, v in paper.get("cases", {}).items()}

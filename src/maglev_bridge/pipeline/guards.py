@@ -11,15 +11,24 @@ import json
 import os
 from typing import Any
 
+import numpy as np
+
 from ..analysis.compare import MEASURES
 from ..analysis.identification import set_key
 from ..errors import ParameterError
 from ..interaction import timestep
 from ..interaction.stability import coupled_poles
 from ..structure.bridge import geometry_problems, line_nodes
-from ..vehicle.control import build_controller, check_authority
-from ..vehicle.train import build_train
-from .cases import case_sections, structure_length, variant_model, variant_sections
+from ..vehicle import registry
+from ..vehicle.control import check_authority
+from .cases import (
+    case_sections,
+    case_vehicle,
+    structure_length,
+    variant_model,
+    variant_sections,
+    vehicle_sections,
+)
 from .config import SCHEMA, schema_messages
 
 
@@ -28,7 +37,7 @@ def problems(
 ) -> list[str]:
     """Every problem of the expanded variants and cases (see the module docstring); the run
     sizes only once every variant's structure and train build."""
-    built = _geometry_messages(config, variants) + _vehicle_messages(config, variants)
+    built = _geometry_messages(config, variants) + _vehicle_messages(config, variants, cases)
     first = (
         _ordering_messages(config, variants)
         + _case_name_messages(config, cases)
@@ -96,6 +105,11 @@ def _ordering_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
                 key = _where(config, name, "electromagnet", "c0")
                 out.append(f"config key '{key}': the rated gap {c0} m lies outside "
                            f"simulation.gap_limits [{g_lo}, {g_hi}] m")  # fmt: skip
+        for name, entry in config["vehicles"].items():
+            c0 = entry.get("electromagnet", {}).get("c0")
+            if c0 is not None and not g_lo < c0 < g_hi:
+                out.append(f"config key 'vehicles.{name}.electromagnet.c0': the rated gap {c0} "
+                           f"m lies outside simulation.gap_limits [{g_lo}, {g_hi}] m")  # fmt: skip
     f_max = config["modal"]["f_max"]
     if f_max < high:
         out.append(
@@ -173,10 +187,20 @@ def _case_name_messages(config: dict[str, Any], cases: dict[str, dict]) -> list[
     return out
 
 
-def _where(config: dict[str, Any], variant: str, section: str, key: str) -> str:
-    """The config key a user edits for ``section.key`` of a variant."""
+def _where(
+    config: dict[str, Any], variant: str, section: str, key: str, vehicle: str | None = None
+) -> str:
+    """The config key a user edits for ``section.key`` of a variant (and its vehicle): the
+    variant's override, the vehicle entry's, else the base section's."""
     own = config.get("variants", {}).get(variant, {}).get(section, {})
-    return f"variants.{variant}.{section}.{key}" if key in own else f"{section}.{key}"
+    if key in own:
+        return f"variants.{variant}.{section}.{key}"
+    entry = config["vehicles"][vehicle] if vehicle else {}
+    if key in entry.get(section, {}):
+        return f"vehicles.{vehicle}.{section}.{key}"
+    if entry.get("type") == registry.SPRUNG:
+        return f"vehicles.{vehicle}"
+    return f"{section}.{key}"
 
 
 def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
@@ -279,7 +303,7 @@ def _duplicate_messages(
         seen.setdefault(key, name)
     seen = {}
     for name, case in cases.items():
-        key = fingerprint(case)
+        key = fingerprint(case | {"vehicle": case_vehicle(config, case)})
         if key in seen and name in config.get("cases", {}):
             out.append(
                 f"config key 'cases.{name}': runs the same as case {seen[key]!r} (same model "
@@ -295,7 +319,10 @@ def _run_size_messages(
     """The time-step guard of every case (``timestep.case_messages``) and the smallest memory
     its histories need (no bridge mode counted), against ``simulation.memory_limit``."""
     sections = {name: case_sections(config, variants, case) for name, case in cases.items()}
-    observers = {name: s["controller"]["observer"]["omega"] for name, s in sections.items()}
+    observers = {
+        name: s["controller"]["observer"]["omega"] if registry.is_magnet(s) else None
+        for name, s in sections.items()
+    }
     out = timestep.case_messages(config, cases, observers)
     limit = config["simulation"]["memory_limit"]
     for name, case in cases.items():
@@ -316,44 +343,85 @@ def run_size(
     sim = sections["simulation"] | {k: case[k] for k in ("dt", "output_stride") if k in case}
     if case.get("irregularity_seed") is not None:
         sim = sim | {"approach": sections["irregularity"]["approach"]}
-    train = build_train(sections["train"])
+    train, _ = registry.build(sections)
     speed = case["speed_kmh"] / 3.6
     steps = timestep.n_steps(length, train.length, speed, sim)
     return timestep.RunSize(steps, sim["output_stride"], n_modes, train.n_points, train.n_modules)
 
 
-def _vehicle_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
-    """Every variant's train and controller must build (a positive levitation stiffness), keep
-    a positive coil current over simulation.gap_limits (``control.check_authority``) and
-    levitate stably on a rigid guideway (``stability.coupled_poles``, no bridge mode):
-    unstable gains are refused before any job; the coupled check with the bridge modes
-    follows in the run."""
+def _vehicle_messages(
+    config: dict[str, Any], variants: dict[str, dict], cases: dict[str, dict]
+) -> list[str]:
+    """Every vehicle a variant or case runs (the config's ``vehicle`` on every variant, each
+    case's own on its variant) must build (for EMS modules a positive levitation stiffness),
+    space its contact points no closer than ``simulation.shape_step`` (the step of the tables
+    that place them on the structure), keep a positive coil current over
+    simulation.gap_limits (``control.check_authority``) and be stable on a rigid guideway
+    (``stability.coupled_poles``, no bridge mode): refused before any job; the coupled check
+    with the bridge modes follows in the run."""
+    pairs = [(v, config["vehicle"]) for v in variants]
+    pairs += [(c["model"], case_vehicle(config, c)) for c in cases.values()]
     out, seen = [], set()
-    for name in variants:
-        s = variant_sections(config, variants, name)
-        vehicle = {k: s[k] for k in ("train", "electromagnet", "controller")}
-        key = json.dumps(vehicle, sort_keys=True)
+    for variant, vehicle in dict.fromkeys(pairs):
+        s = vehicle_sections(config, vehicle, variants[variant])
+        key = json.dumps(s, sort_keys=True)
         if key in seen:
             continue
         seen.add(key)
-        where = "controller" if name in config["models"] else f"variants.{name}"
         try:
-            train = build_train(s["train"])
-            ctrl = build_controller(s["electromagnet"], s["controller"], train.static_force)
-            check_authority(ctrl, config["simulation"]["gap_limits"][0])
+            train, law = registry.build(s)
+            if registry.is_magnet(s):
+                check_authority(law, config["simulation"]["gap_limits"][0])
         except ParameterError as e:  # it names its section and key
             section, _, key = e.key.partition(".")
-            out.append(f"config key '{_where(config, name, section, key)}': {e.reason}")
+            out.append(f"config key '{_where(config, variant, section, key, vehicle)}': {e.reason}")
             continue
-        p = coupled_poles(train, ctrl)
+        out += _spacing_messages(config, variant, vehicle, train)
+        p = coupled_poles(train, law)
         if not p.stable:
-            out.append(
-                f"config key '{where}': the train levitates unstably on a rigid guideway with "
-                f"these gains (a pole with real part {p.max_real:+.3g} 1/s; least-damped "
-                f"oscillation {p.freq:.2f} Hz at {100 * p.zeta:.2f} %): check controller.kp, "
-                "kv, ka, ki and controller.observer"
+            what = (
+                "the train levitates unstably on a rigid guideway with these gains"
+                if registry.is_magnet(s)
+                else "the vehicle is unstable on a rigid guideway"
             )
+            out.append(
+                f"config key '{_vehicle_key(config, variant, vehicle)}': {what} (a pole with "
+                f"real part {p.max_real:+.3g} 1/s; least-damped oscillation {p.freq:.2f} Hz at "
+                f"{100 * p.zeta:.2f} %)"
+                + (": check controller.kp, kv, ka, ki and controller.observer"
+                   if registry.is_magnet(s) else "")
+            )  # fmt: skip
     return out
+
+
+def _vehicle_key(config: dict[str, Any], variant: str, vehicle: str) -> str:
+    """Where a vehicle's gains are edited: a variant's, a vehicle entry's, the base section."""
+    if variant not in config["models"]:
+        return f"variants.{variant}"
+    if (
+        config["vehicles"][vehicle]["type"] != registry.EMS
+        or "controller" in config["vehicles"][vehicle]
+    ):
+        return f"vehicles.{vehicle}"
+    return "controller"
+
+
+def _spacing_messages(config: dict[str, Any], variant: str, vehicle: str, train) -> list[str]:
+    """Contact points closer than ``simulation.shape_step`` would share a cell of the shape
+    tables that place them on the structure."""
+    gaps = np.diff(np.sort(train.point_x(0.0)))
+    step = config["simulation"]["shape_step"]
+    if not len(gaps) or gaps.min() >= step * (1 - 1e-9):
+        return []
+    if config["vehicles"][vehicle]["type"] == registry.SPRUNG:
+        where = f"vehicles.{vehicle}.axle_spacing"
+    else:
+        where = _where(config, variant, "train", "l_s", vehicle)
+    return [
+        f"config key '{where}': contact points {gaps.min():g} m apart, closer than "
+        f"simulation.shape_step = {step:g} m, the step of the tables that place them on the "
+        f"structure (allowed: at least {step:g} m)"
+    ]
 
 
 def identification_messages(
