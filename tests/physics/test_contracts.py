@@ -9,6 +9,7 @@ import yaml
 
 from maglev_bridge.analysis import contracts
 from maglev_bridge.errors import ParameterError
+from maglev_bridge.vehicle.train import G_ACC
 
 CONTRACTS = sorted((Path(__file__).parents[1] / "contracts").glob("*.yaml"))
 
@@ -156,3 +157,95 @@ def test_a_damped_two_axle_car_against_an_independent_sine_series(config):
         for extreme in (np.max, np.min):
             error = abs(extreme(a) - extreme(b)) / scale
             assert error <= TWO_AXLE_TOLERANCE[name], (name, extreme.__name__, error)
+
+
+def test_the_configs_sprung_mass_is_the_contracts_through_the_pipeline(config):
+    """The config's vehicle entry ``yang_yau`` (type sprung_mass), run as a case on the
+    contract's span by the pipeline's own path (``case_sections``, ``run_case``: its
+    stability check, time-step guard and the config's modal truncation): every reference
+    quantity of the contract within its tolerance, and the run's record names the vehicle.
+    The run's g is the code's 9.81 m/s^2, the reference's 9.80665: the system is linear and
+    driven by the weight alone from static equilibrium, so every response scales with g."""
+    from maglev_bridge.interaction.runner import run_case
+    from maglev_bridge.pipeline.cases import case_sections, expand
+    from maglev_bridge.structure.bridge import model_basis
+
+    c = contracts.load(CONTRACTS[0])
+    vehicle = config["vehicles"]["yang_yau"]
+    assert {k: vehicle[k] for k in ("mass", "stiffness", "damping")} == {
+        k: c["vehicle"][k] for k in ("mass", "stiffness", "damping")
+    }
+    span = contracts.span_config(config, c["structure"])
+    span["bridge"]["damping"]["zeta"] = 0.0
+    case = {"model": "contract", "speed_kmh": c["speed_kmh"], "vehicle": "yang_yau"}
+    variants, _ = expand(span | {"studies": {}, "cases": {"contract_100": case}})
+    sections = case_sections(span, variants, case)
+    assert sections["vehicle"] == vehicle and "controller" not in sections
+    sections["simulation"] = sections["simulation"] | {"dt": 1e-4}
+    basis = model_basis(span, "contract", span["modal"]["f_max"], 1.0)
+    h, meta = run_case(basis, case, sections, "contract_100")
+    L, x, g = c["structure"]["span"], h.x_nose, c["g"] / G_ACC
+    on = (x >= 0.0) & (x <= L)
+    measured = {
+        "midspan_defl_max": h.bridge_disp.max(),
+        "midspan_defl_mass_at_midspan": np.interp(L / 2, x, h.bridge_disp),
+        "midspan_defl_mass_leaving": np.interp(L, x, h.bridge_disp),
+        "mass_acc_max": np.abs(h.body_acc[0, on]).max(),
+        "contact_force_max": h.force[0, on].max(),
+        "contact_force_min": h.force[0, on].min(),
+    }
+    for name, ref in c["reference"].items():
+        assert g * measured[name] == pytest.approx(
+            ref["value"], rel=ref.get("rel"), abs=ref.get("abs")
+        ), name
+    assert meta["config"]["vehicle"] == vehicle and meta["load_model"] == "point"
+    assert meta["stability"]["stable"]
+
+
+@pytest.mark.parametrize("a", [12.4, 7.13, 0.0, 25.0])
+def test_point_loads_on_the_contract_span_are_the_beam_formula(config, a):
+    """``static.point_loads`` (consistent Hermite nodal loads) on the contract's simple span:
+    the deflection at the node x = 12.4 m under P at a is P b x (L^2 - b^2 - x^2) / (6 L E I)
+    (b = L - a, for x <= a, mirrored otherwise), for a load at a node, between nodes and on
+    either bearing (no deflection)."""
+    from maglev_bridge.structure.bridge import build_mesh
+    from maglev_bridge.structure.static import point_loads
+
+    s = contracts.load(CONTRACTS[0])["structure"]
+    mesh = build_mesh(contracts.span_config(config, s), "contract")
+    L, x, P = s["span"], 12.4, 1e5
+    near, far = (x, L - a) if x <= a else (L - x, a)  # the output's and the load's distances
+    exact = P * far * near * (L**2 - far**2 - near**2) / (6 * L * s["E"] * s["I"])
+    got = point_loads(mesh, "girder_0", np.array([a]), np.array([P]), x)["girder_0"]
+    assert got == pytest.approx(exact, rel=1e-9, abs=1e-15)
+
+
+def test_a_two_axle_car_crawling_over_model_a_gives_the_static_fe_deflection(config, bases):
+    """A damped two-axle sprung car (config entry type ``sprung_mass``, 4 m axles) at 2 m/s
+    over model A, run by the pipeline's path: when its centre is over mid-span, the girder
+    and F-rail deflections there equal the static FE solution of the full mesh (every DOF, no
+    modal truncation) under its two axle loads on the rail (``static.point_loads``). The
+    quasi-static run takes dt = 2 ms (the period-error guard opened, as for the train's crawl)
+    and the static correction."""
+    from maglev_bridge.interaction.runner import run_case
+    from maglev_bridge.pipeline.cases import case_sections, expand
+    from maglev_bridge.structure.bridge import build_mesh
+    from maglev_bridge.structure.static import point_loads
+
+    car = {"type": "sprung_mass", "mass": 5750.0, "stiffness": 1.595e6, "damping": 5.0e4,
+           "axle_spacing": 4.0, "pitch_inertia": 5750.0 * 1.5**2}  # fmt: skip
+    cfg = config | {"vehicles": config["vehicles"] | {"car": car}}
+    case = {"model": "A", "speed_kmh": 7.2, "vehicle": "car"}
+    variants, _ = expand(cfg | {"studies": {}, "cases": {"A_7.2": case}})
+    sections = case_sections(cfg, variants, case)
+    guard = sections["simulation"]["dt_guard"] | {"period_error": 1.0}
+    sections["simulation"] = sections["simulation"] | {
+        "dt": 2e-3, "free_vibration": 0.0, "dt_guard": guard,
+    }  # fmt: skip
+    sections["modal"] = {"truncation": "static"}
+    h, _ = run_case(bases["A"], case, sections, "A_car_crawl")
+    centre = 12.5 + 2.0  # the nose (the front axle) 2 m past mid-span
+    weight = np.full(2, 5750.0 * G_ACC / 2)
+    static = point_loads(build_mesh(config, "A"), "rail_0", np.array([14.5, 10.5]), weight, 12.5)
+    assert np.interp(centre, h.x_nose, h.bridge_disp) == pytest.approx(static["girder_0"], rel=2e-3)
+    assert np.interp(centre, h.x_nose, h.rail_disp) == pytest.approx(static["rail_0"], rel=2e-3)

@@ -46,6 +46,55 @@ def test_crawl_speed_gives_the_static_deflection(config, bases, sections, vehicl
         assert r["rail_disp"].max() == pytest.approx(static["rail"], rel=3e-3)
 
 
+def test_another_ems_train_entry_crawls_to_its_own_static_deflection(config, bases):
+    """The config entry ``beijing_s1`` (type ems_modules: 6 cars, 3.0 m modules, 0.75 m
+    magnets; no line of code of its own) through the pipeline's path on model B at 2 m/s: 30
+    modules, a 90 m train, and the mid-span deflection of the uniform load 4 f0 / 3.0 m
+    (static FE), 3.2 / 3.0 of the paper's train's."""
+    from maglev_bridge.pipeline.cases import case_sections, expand
+    from maglev_bridge.vehicle import registry
+
+    case = {"model": "B", "speed_kmh": 7.2, "vehicle": "beijing_s1"}
+    variants, _ = expand(config | {"studies": {}, "cases": {"B_7.2": case}})
+    s1 = case_sections(config, variants, case)
+    train, _ = registry.build(s1)
+    assert (train.n_modules, train.length, train.n_points) == (30, pytest.approx(90.0), 120)
+    guard = s1["simulation"]["dt_guard"] | {"period_error": 1.0}
+    crawl = with_simulation(s1, dt=2e-3, free_vibration=0.0, dt_guard=guard)
+    r, meta = run_case(bases["B"], case, crawl | {"modal": {"truncation": "static"}}, "B_s1")
+    static = uniform_load_deflection(config, "B", 4 * train.static_force / 3.0)
+    assert r["bridge_disp"].max() == pytest.approx(static["girder"], rel=3e-3)
+    assert meta["train_length"] == pytest.approx(90.0) and meta["config"]["train"]["l_s"] == 0.75
+
+
+def test_a_sprung_mass_on_model_b_runs_and_gives_the_same_metric_keys(config, bases, sections):
+    """The config entry ``yang_yau`` (type sprung_mass) at 100 km/h on model B, the
+    pipeline's path: its metrics are the EMS train's keys; its 'gap' is the spring's
+    deflection d about 0 and its force f = W + k d at every step (no dashpot); undamped, it
+    bounces on after leaving, and the metrics flag the force spectrum's cut record; its peak
+    mid-span deflection is above the static one under its weight at mid-span (static FE)."""
+    from maglev_bridge.analysis.metrics import run_metrics
+    from maglev_bridge.pipeline.cases import case_sections, expand
+    from maglev_bridge.structure.bridge import build_mesh
+    from maglev_bridge.structure.static import point_loads
+    from maglev_bridge.vehicle.train import G_ACC
+
+    case = {"model": "B", "speed_kmh": 100.0, "vehicle": "yang_yau"}
+    variants, _ = expand(config | {"studies": {}, "cases": {"B_100_yy": case}})
+    h, meta = run_case(bases["B"], case, case_sections(config, variants, case), "B_100_yy")
+    train, _ = run_case(bases["B"], {"model": "B", "speed_kmh": 100.0}, sections, "B_100")
+    m = run_metrics(h.arrays(), meta, config["metrics"])
+    ems = run_metrics(train.arrays(), _, config["metrics"])
+    assert set(m) == set(ems)
+    weight = config["vehicles"]["yang_yau"]["mass"] * G_ACC
+    assert m["force_rated"] == pytest.approx(weight) and m["gap_rated"] == 0.0
+    k = config["vehicles"]["yang_yau"]["stiffness"]  # undamped: f = W + k d at every step
+    assert np.abs(h.force[0] - weight - k * h.gap[0]).max() < 1e-6 * weight
+    assert "force_end_share" in m["end_share_warnings"]  # it bounces on after leaving
+    static = point_loads(build_mesh(config, "B"), "girder_0", np.array([12.5]), [weight], 12.5)
+    assert static["girder_0"] < m["bridge_defl_max"] < 1.5 * static["girder_0"]
+
+
 def test_iteration_limit_stops_the_run_naming_the_case(bases, sections):
     one = with_simulation(sections, max_iterations=1)
     with pytest.raises(SimulationError, match=r"case A_test: force iteration did not converge"):
@@ -366,6 +415,7 @@ def test_a_run_logs_its_progress_every_10_percent_with_rate_and_eta(caplog, base
         ([2e-14], "marginally stable: a pole at +2.0e-14 1/s, zero to round-off"),
         ([-3e-13], "marginally stable: a pole at -3.0e-13 1/s"),
         ([-1e-6], None),
+        ([1e-13 + 2j * np.pi * 5.0, 1e-13 - 2j * np.pi * 5.0], None),
         ([7.1 + 2j * np.pi * 76.9, 7.1 - 2j * np.pi * 76.9],
          "unstable: a pole at 76.91 Hz grows at +7.1 1/s (least-damped oscillatory pole 76.91 Hz"),
         ([1e-3], "unstable: a real pole grows at +0.001 1/s"),

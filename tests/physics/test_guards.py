@@ -275,6 +275,52 @@ BAD = {
         "modal: {f_max: 10.0}",
         "config key 'modal.f_max': 10 Hz is below the 80 Hz low-pass cut-off",
     ),
+    "a case naming an unknown vehicle": (
+        "cases: {A_100: {model: A, speed_kmh: 100.0, vehicle: maglev9}}",
+        "config key 'cases.A_100.vehicle': 'maglev9' is not an entry of vehicles",
+    ),
+    "a default vehicle that is no entry": (
+        "vehicle: maglev9",
+        "config key 'vehicle': 'maglev9' is not an entry of vehicles",
+    ),
+    "a vehicle type that does not exist": (
+        "vehicles: {car: {type: monorail, mass: 1.0}}",
+        "config key 'vehicles.car.type': 'monorail' is not one of",
+    ),
+    "a sprung mass with negative stiffness": (
+        "vehicles: {car: {type: sprung_mass, mass: 5750.0, stiffness: -1.0e+6, damping: 0.0}}",
+        "config key 'vehicles.car.stiffness': -1000000.0 is less than or equal to the minimum",
+    ),
+    "a sprung mass with a key of the magnets": (
+        "vehicles: {car: {type: sprung_mass, mass: 5750.0, stiffness: 1.0e+6, damping: 0.0, "
+        "train: {l_s: 0.7}}}",
+        "config key 'vehicles.car': Additional properties are not allowed ('train' was unexpected)",
+    ),
+    "a two-axle body without its pitch inertia": (
+        "vehicles: {car: {type: sprung_mass, mass: 5750.0, stiffness: 1.0e+6, damping: 0.0, "
+        "axle_spacing: 2.0}}",
+        "config key 'vehicles.car': 'pitch_inertia' is a dependency of 'axle_spacing'",
+    ),
+    "contact points closer than the shape-table step": (
+        "vehicles: {car: {type: sprung_mass, mass: 5750.0, stiffness: 1.0e+6, damping: 0.0, "
+        "axle_spacing: 0.005, pitch_inertia: 1000.0}}\n"
+        "cases: {B_100_car: {model: B, speed_kmh: 100.0, vehicle: car}}",
+        "config key 'vehicles.car.axle_spacing': contact points 0.005 m apart, closer than "
+        "simulation.shape_step = 0.01 m",
+    ),
+    "an EMS train entry with its rated gap outside the gap limits": (
+        "vehicles: {s1: {type: ems_modules, electromagnet: {c0: 0.02}}}",
+        "config key 'vehicles.s1.electromagnet.c0': the rated gap 0.02 m lies outside",
+    ),
+    "an EMS train entry with a typo": (
+        "vehicles: {s1: {type: ems_modules, train: {l_ss: 0.7}}}",
+        "config key 'vehicles.s1.train': Additional properties are not allowed ('l_ss'",
+    ),
+    "an EMS train entry with magnets longer than its modules": (
+        "vehicles: {s1: {type: ems_modules, train: {module_pitch: 2.0}}}\n"
+        "cases: {A_100_s1: {model: A, speed_kmh: 100.0, vehicle: s1}}",
+        "config key 'train.l_s': 4 magnets of 0.8 m exceed the module pitch 2.0 m",
+    ),
     "1 km/h with a small memory limit": (
         "simulation: {memory_limit: 1.0e+9}\ncases: {A_1: {model: A, speed_kmh: 1.0}}",
         "config key 'cases.A_1': its histories need at least 3.",

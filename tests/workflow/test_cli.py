@@ -129,7 +129,7 @@ def test_the_command_runs_the_code_of_the_project_it_is_run_in(tmp_path):
     assert "COPY" not in cli("--help", cwd=ROOT).stdout
 
 
-def test_list_names_every_case_study_and_figure(config):
+def test_list_names_every_case_vehicle_study_and_figure(config):
     from maglev_bridge.pipeline.cases import expand
     from maglev_bridge.report.registry import FIGURES
 
@@ -137,7 +137,8 @@ def test_list_names_every_case_study_and_figure(config):
     assert done.returncode == 0, done.stderr[-2000:]
     _, cases = expand(config)
     words = set(done.stdout.split())
-    missing = [c for c in [*cases, *config["studies"], *FIGURES] if c not in words]
+    missing = [c for c in [*cases, *config["vehicles"], *config["studies"], *FIGURES]
+               if c not in words]  # fmt: skip
     assert missing == []
 
 

@@ -126,9 +126,10 @@ def test_bad_config_is_refused_before_any_job(tmp_path, name):
 
 
 def test_one_train_on_models_a_and_b_is_two_modal_jobs_not_four(tmp_path):
-    """Variants that change only the train (or the damping) run on their base model's basis:
-    a lighter-magnet train on A and B schedules the modal jobs of A and B alone, and a request
-    for a shared variant's own basis is refused naming the one it runs on."""
+    """A basis is keyed by the model, never by the vehicle: cases naming other vehicles (an
+    EMS train entry, a sprung mass) on A and B, and variants that change only the train (or
+    the damping), schedule the modal jobs of A and B alone; a request for a shared variant's
+    own basis is refused naming the one it runs on."""
     import re
 
     workdir = scratch(tmp_path / "shared")
@@ -136,12 +137,16 @@ def test_one_train_on_models_a_and_b_is_two_modal_jobs_not_four(tmp_path):
         "variants:\n  A_t: {base: A, train: {l_s: 0.7}}\n  B_t: {base: B, train: {l_s: 0.7}}\n"
         "cases:\n  A_t_100: {model: A_t, speed_kmh: 100.0}\n"
         "  B_t_100: {model: B_t, speed_kmh: 100.0}\n"
+        "  A_100_s1: {model: A, speed_kmh: 100.0, vehicle: beijing_s1}\n"
+        "  B_100_s1: {model: B, speed_kmh: 100.0, vehicle: beijing_s1}\n"
+        "  B_100_yy: {model: B, speed_kmh: 100.0, vehicle: yang_yau}\n"
     )
-    targets = [f"{SMOKE_RESULTS}/metrics/{c}.json" for c in ("A_t_100", "B_t_100")]
+    cases = ("A_t_100", "B_t_100", "A_100_s1", "B_100_s1", "B_100_yy")
+    targets = [f"{SMOKE_RESULTS}/metrics/{c}.json" for c in cases]
     run = snakemake(workdir, "-n", *targets, *SMOKE, "train.yaml")
     assert run.returncode == 0, run.stderr
     jobs = dict(re.findall(r"^(\w+)\s+(\d+)$", run.stdout, re.M))
-    assert jobs["modal"] == "2" and jobs["simulate"] == "2"
+    assert jobs["modal"] == "2" and jobs["simulate"] == "5"
     run = snakemake(workdir, "-n", f"{SMOKE_RESULTS}/modal/B_t.npz", *SMOKE, "train.yaml")
     assert run.returncode != 0
     assert "'B_t' runs on the modal basis of 'B'" in run.stderr + run.stdout
