@@ -249,3 +249,57 @@ def test_a_two_axle_car_crawling_over_model_a_gives_the_static_fe_deflection(con
     static = point_loads(build_mesh(config, "A"), "rail_0", np.array([14.5, 10.5]), weight, 12.5)
     assert np.interp(centre, h.x_nose, h.bridge_disp) == pytest.approx(static["girder_0"], rel=2e-3)
     assert np.interp(centre, h.x_nose, h.rail_disp) == pytest.approx(static["rail_0"], rel=2e-3)
+
+
+def fryba_series(structure, forces, speed, t, n_terms=60):
+    """Undamped mid-span deflection (downward) of a simple span under constant downward forces
+    F_j entering at t_j, each on the span during [t_j, t_j + L / v]: Fryba (1972), eq. 1.25,
+    superposed (the free vibration after a force leaves: the same series continued with its
+    state at L / v, here as the exact homogeneous solution)."""
+    L, EI, m = structure["span"], structure["E"] * structure["I"], structure["mass"]
+    n = np.arange(1, n_terms + 1)[:, None]
+    wn = (n * np.pi / L) ** 2 * np.sqrt(EI / m)
+    W = np.pi * speed / L
+    out = np.zeros_like(t)
+    for F, t0 in forces:
+        s = t - t0
+        on = (s >= 0) & (s <= L / speed)
+        amp = 2 * F / (m * L) * np.sin(n * np.pi / 2) / (wn**2 - (n * W) ** 2)
+        q = amp * (np.sin(n * W * s) - n * W / wn * np.sin(wn * s))  # modal deflection
+        T = L / speed  # after leaving: free vibration from the state at T
+        qT = amp * (np.sin(n * W * T) - n * W / wn * np.sin(wn * T))
+        qdT = amp * (n * W * np.cos(n * W * T) - n * W * np.cos(wn * T))
+        free = qT * np.cos(wn * (s - T)) + qdT / wn * np.sin(wn * (s - T))
+        out += np.where(on, q.sum(axis=0), 0.0) + np.where(s > T, free.sum(axis=0), 0.0)
+    return out
+
+
+def test_moving_forces_through_the_pipeline_are_frybas_series(config):
+    """The config entry ``two_forces`` (type moving_force: two 100 kN forces 4 m apart) on
+    the contract's undamped simple span at 100 km/h, the pipeline's path, against Fryba's
+    series for each force superposed (60 exact terms; the free vibration after each leaves):
+    measured on the FE basis to 150 Hz with the config's truncation at dt = 1e-4 s, the peak
+    -1.1e-6 off and the whole history within 2.5e-5 of the peak; asserted at 1e-4 and 3e-4
+    (the dt error of the basis' top modes). The carrier body never moves and the contact
+    forces stay the loads."""
+    from maglev_bridge.interaction.runner import run_case
+    from maglev_bridge.pipeline.cases import case_sections, expand
+    from maglev_bridge.structure.bridge import model_basis
+
+    c = contracts.load(CONTRACTS[0])
+    span = contracts.span_config(config, c["structure"])
+    span["bridge"]["damping"]["zeta"] = 0.0
+    case = {"model": "contract", "speed_kmh": 100.0, "vehicle": "two_forces"}
+    variants, _ = expand(span | {"studies": {}, "cases": {"contract_100": case}})
+    sections = case_sections(span, variants, case)
+    sections["simulation"] = sections["simulation"] | {"dt": 1e-4}
+    basis = model_basis(span, "contract", span["modal"]["f_max"], 1.0)
+    h, _ = run_case(basis, case, sections, "contract_100")
+    entry, v = config["vehicles"]["two_forces"], 100.0 / 3.6
+    forces = [(entry["force"], 0.0), (entry["force"], entry["spacing"] / v)]
+    t = h.x_nose / v  # the first force at x = 0 at t = 0
+    exact = fryba_series(c["structure"], forces, v, t)
+    peak_error = h.bridge_disp.max() / exact.max() - 1
+    history_error = np.abs(h.bridge_disp - exact).max() / exact.max()
+    assert abs(peak_error) < 1e-4 and history_error < 3e-4, (peak_error, history_error)
+    assert np.abs(h.body_acc).max() == 0.0 and np.all(h.force == entry["force"])

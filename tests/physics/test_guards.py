@@ -308,6 +308,14 @@ BAD = {
         "config key 'vehicles.car.axle_spacing': contact points 0.005 m apart, closer than "
         "simulation.shape_step = 0.01 m",
     ),
+    "moving forces that coincide": (
+        "vehicles: {f: {type: moving_force, force: 1.0e+5, count: 2, spacing: 0.0}}",
+        "config key 'vehicles.f.spacing': contact points 0 m apart, closer than",
+    ),
+    "moving forces counted without their spacing": (
+        "vehicles: {f: {type: moving_force, force: 1.0e+5, count: 2}}",
+        "config key 'vehicles.f': 'spacing' is a dependency of 'count'",
+    ),
     "an EMS train entry with its rated gap outside the gap limits": (
         "vehicles: {s1: {type: ems_modules, electromagnet: {c0: 0.02}}}",
         "config key 'vehicles.s1.electromagnet.c0': the rated gap 0.02 m lies outside",

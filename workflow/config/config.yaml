@@ -99,6 +99,7 @@ vehicles:                       # what crosses the structures: a type (maglev_br
       module_pitch: 3.0         # m; inferred: "each car is 15 meters long" (beijingholiday.com, Beijing Line S1) / 5 modules, contiguous as changsha's
       l_s: 0.75                 # m; inferred: four contiguous magnets fill the 3.0 m pitch, as changsha's (derivations §10)
   yang_yau: {type: sprung_mass, mass: 5750.0, stiffness: 1.595e+6, damping: 0.0}   # published: the sprung mass of Yang & Yau (1997), J. Struct. Eng. (tests/contracts/yang_yau_1997.yaml)
+  two_forces: {type: moving_force, force: 1.0e+5, count: 2, spacing: 4.0}   # assumed: two constant 100 kN forces 4 m apart, the closed-form limit of any vehicle (Fryba 1972)
 
 train:                          # Table 1 is lost: every value inferred (derivations §5); 3 cars x 5 modules
   n_vehicles: 3                 # -; published: Changsha line 3-car train (derivations §5, ecns.cn)

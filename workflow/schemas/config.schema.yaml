@@ -190,7 +190,7 @@ properties:
       type: object
       required: [type]
       properties:
-        type: {enum: [ems_modules, sprung_mass], description: "ems_modules: levitation modules on gap-controlled electromagnets; sprung_mass: a passive mass on spring-dampers riding on the structure"}
+        type: {enum: [ems_modules, sprung_mass, moving_force], description: "ems_modules: levitation modules on gap-controlled electromagnets; sprung_mass: a passive mass on spring-dampers riding on the structure; moving_force: constant forces (no vehicle dynamics)"}
       allOf:
         - if: {properties: {type: {const: ems_modules}}}
           then:
@@ -212,6 +212,16 @@ properties:
               damping: {type: number, minimum: 0, maximum: 1.0e+8, description: "suspension damping of each contact [N s/m]"}
               axle_spacing: {type: number, exclusiveMinimum: 0, maximum: 100, description: "distance between the two contacts of a two-axle body [m] (with pitch_inertia)"}
               pitch_inertia: {type: number, exclusiveMinimum: 0, maximum: 1.0e+8, description: "pitch inertia about the centre of mass of a two-axle body [kg m^2] (with axle_spacing)"}
+        - if: {properties: {type: {const: moving_force}}}
+          then:
+            additionalProperties: false
+            required: [force]
+            dependentRequired: {count: [spacing], spacing: [count]}
+            properties:
+              type: {}
+              force: {type: number, exclusiveMinimum: 0, maximum: 1.0e+8, description: "each downward force [N]"}
+              count: {type: integer, minimum: 1, maximum: 1000, description: "number of equal forces (default 1) [-]"}
+              spacing: {type: number, minimum: 0, maximum: 100, description: "distance between consecutive forces [m] (with count)"}
 
   train:
     type: object

@@ -198,7 +198,7 @@ def _where(
     entry = config["vehicles"][vehicle] if vehicle else {}
     if key in entry.get(section, {}):
         return f"vehicles.{vehicle}.{section}.{key}"
-    if entry.get("type") == registry.SPRUNG:
+    if entry and entry["type"] != registry.EMS:
         return f"vehicles.{vehicle}"
     return f"{section}.{key}"
 
@@ -353,14 +353,16 @@ def _vehicle_messages(
     config: dict[str, Any], variants: dict[str, dict], cases: dict[str, dict]
 ) -> list[str]:
     """Every vehicle a variant or case runs (the config's ``vehicle`` on every variant, each
-    case's own on its variant) must build (for EMS modules a positive levitation stiffness),
-    space its contact points no closer than ``simulation.shape_step`` (the step of the tables
-    that place them on the structure), keep a positive coil current over
-    simulation.gap_limits (``control.check_authority``) and be stable on a rigid guideway
+    case's own on its variant, every entry of ``vehicles`` on the first model) must build
+    (for EMS modules a positive levitation stiffness), space its contact points no closer
+    than ``simulation.shape_step`` (the step of the tables that place them on the
+    structure), keep a positive coil current over simulation.gap_limits
+    (``control.check_authority``) and be stable on a rigid guideway
     (``stability.coupled_poles``, no bridge mode): refused before any job; the coupled check
     with the bridge modes follows in the run."""
     pairs = [(v, config["vehicle"]) for v in variants]
     pairs += [(c["model"], case_vehicle(config, c)) for c in cases.values()]
+    pairs += [(next(iter(config["models"])), name) for name in config["vehicles"]]  # every entry
     out, seen = [], set()
     for variant, vehicle in dict.fromkeys(pairs):
         s = vehicle_sections(config, vehicle, variants[variant])
@@ -413,8 +415,9 @@ def _spacing_messages(config: dict[str, Any], variant: str, vehicle: str, train)
     step = config["simulation"]["shape_step"]
     if not len(gaps) or gaps.min() >= step * (1 - 1e-9):
         return []
-    if config["vehicles"][vehicle]["type"] == registry.SPRUNG:
-        where = f"vehicles.{vehicle}.axle_spacing"
+    kind = config["vehicles"][vehicle]["type"]
+    if kind != registry.EMS:
+        where = f"vehicles.{vehicle}." + ("axle_spacing" if kind == registry.SPRUNG else "spacing")
     else:
         where = _where(config, variant, "train", "l_s", vehicle)
     return [

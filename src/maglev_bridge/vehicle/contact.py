@@ -29,6 +29,15 @@ from ..errors import ParameterError
 MAGNET, LINEAR = 0, 1  # what the gap law drives: a coil current into eq. (6), or a force
 
 
+def backward_difference(dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """The rate of d as the observer step x_1 = P x_0 + Q (y_0 + y_1), x = (d_hat, d'),
+    y = (d, a): d_hat_1 = -d_hat_0 + d_0 + d_1 = d_1, d'_1 = (d_0 + d_1) / dt - (2 / dt) d_hat_0
+    = (d_1 - d_0) / dt."""
+    P = np.array([[-1.0, 0.0], [-2.0 / dt, 0.0]])
+    Q = np.array([[1.0, 0.0], [1.0 / dt, 0.0]])
+    return P, Q
+
+
 @dataclass(frozen=True)
 class SpringContact:
     """Spring k [N/m] and dashpot c [N s/m] of each contact point, static load f0 [N]."""
@@ -69,8 +78,27 @@ class SpringContact:
         return -self.f0 / self.k, float("inf")
 
     def observer_step(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """The backward difference as x_1 = P x_0 + Q (y_0 + y_1), y = (d, a): d_hat_1 =
-        -d_hat_0 + d_0 + d_1 = d_1 and d'_1 = (d_0 + d_1) / dt - (2 / dt) d_hat_0."""
-        P = np.array([[-1.0, 0.0], [-2.0 / dt, 0.0]])
-        Q = np.array([[1.0, 0.0], [1.0 / dt, 0.0]])
-        return P, Q
+        return backward_difference(dt)
+
+
+@dataclass(frozen=True)
+class ConstantForce:
+    """A point load of constant magnitude f0 [N] (Fryba's moving force): the gap law's output
+    with no gain, f = f0 whatever the structure does (no contact can be lost)."""
+
+    f0: float
+    law = LINEAR
+    c0 = 0.0
+    k = c = kp = kv = ka = ki = k_m = rest_current = 0.0
+
+    @property
+    def i0(self) -> float:  # the law's output: the load itself
+        return self.f0
+
+    def gap_range(self, limits: tuple[float, float]) -> tuple[float, float]:
+        """Every relative displacement: a moving force never leaves the structure."""
+        del limits
+        return -float("inf"), float("inf")
+
+    def observer_step(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        return backward_difference(dt)  # its rate multiplies no gain

@@ -9,7 +9,9 @@ entry's ``type`` under ``vehicle`` and, by type,
   merged by ``pipeline.cases.vehicle_sections``);
 * ``sprung_mass``: a passive rigid body on spring-dampers whose lower ends ride on the
   structure (Yang & Yau 1997): one contact, or two at +-axle_spacing / 2 with a pitch
-  inertia (``sprung_mass``, ``contact.SpringContact``); its parameters are the entry's own.
+  inertia (``sprung_mass``, ``contact.SpringContact``); its parameters are the entry's own;
+* ``moving_force``: ``count`` equal constant forces ``force`` at ``spacing`` (Fryba's moving
+  load, the closed-form limit: no vehicle dynamics; ``moving_force``, ``contact.ConstantForce``).
 
 ``build(sections)`` gives the kernel's vehicle: the module matrices (``train.Train``) and the
 contact law of every point (a magnet controller or a spring-damper).
@@ -21,12 +23,13 @@ from typing import Any
 
 import numpy as np
 
-from .contact import SpringContact
+from .contact import ConstantForce, SpringContact
 from .control import Controller, build_controller
 from .train import G_ACC, Train, build_train
 
-EMS, SPRUNG = "ems_modules", "sprung_mass"
-SECTIONS = {EMS: ("train", "electromagnet", "controller"), SPRUNG: ()}  # config sections read
+EMS, SPRUNG, FORCE = "ems_modules", "sprung_mass", "moving_force"
+SECTIONS = {EMS: ("train", "electromagnet", "controller"), SPRUNG: (), FORCE: ()}  # sections read
+CARRIER_HZ = 1.0  # the moving forces' carrier body (``moving_force``) [Hz]
 TYPES = tuple(SECTIONS)
 
 
@@ -56,11 +59,32 @@ def sprung_mass(vehicle: dict[str, Any], g: float = G_ACC) -> tuple[Train, Sprin
     return train, law
 
 
-def build(sections: dict[str, Any]) -> tuple[Train, Controller | SpringContact]:
+def moving_force(entry: dict[str, Any]) -> tuple[Train, ConstantForce]:
+    """``count`` (default 1) downward forces ``force`` [N], the first at the vehicle's nose,
+    each ``spacing`` [m] behind the one before. The kernel moves points with a body: here a
+    carrier of the forces' mass on a spring of ``CARRIER_HZ``, which the forces, constant
+    (f - f0 = 0), never move; it stays at rest, and the structure sees only the loads."""
+    count, force = entry.get("count", 1), entry["force"]
+    spacing = entry.get("spacing", 0.0)
+    half = (count - 1) * spacing / 2
+    offsets = half - spacing * np.arange(count)
+    mass = count * force / G_ACC
+    train = Train(
+        M=np.array([[mass]]), C=np.zeros((1, 1)),
+        K=np.array([[mass * (2 * np.pi * CARRIER_HZ) ** 2]]), B=np.ones((1, count)),
+        point_offsets=offsets, module_offsets=np.array([-half]), module_pitch=2 * half,
+        magnet_length=0.0, static_force=force, dofs=("z",), recorded=("z", "z"),
+    )  # fmt: skip
+    return train, ConstantForce(force)
+
+
+def build(sections: dict[str, Any]) -> tuple[Train, Controller | SpringContact | ConstantForce]:
     """(module matrices, contact law) of the vehicle of a run's ``sections``."""
     kind = sections["vehicle"]["type"]
     if kind == SPRUNG:
         return sprung_mass(sections["vehicle"])
+    if kind == FORCE:
+        return moving_force(sections["vehicle"])
     train = build_train(sections["train"])
     return train, build_controller(sections["electromagnet"], sections["controller"],
                                    train.static_force)  # fmt: skip
