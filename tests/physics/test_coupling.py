@@ -409,6 +409,19 @@ def test_a_run_logs_its_progress_every_10_percent_with_rate_and_eta(caplog, base
     assert lines[-1].endswith("ETA 0.0 s") and lines[0].startswith("B_progress: 10 % (t = ")
 
 
+def test_a_system_without_an_oscillatory_pole_has_no_least_damped_oscillation():
+    """An overdamped sprung mass on a rigid guideway (5750 kg, 1e3 N/m, 1e6 N s/m: two real
+    poles near -k/c = -1e-3 and -c/m = -174 1/s): stable, frequency 0 and damping ratio 1
+    (the guard crashed on it)."""
+    from maglev_bridge.interaction.stability import coupled_poles
+    from maglev_bridge.vehicle.registry import sprung_mass
+
+    body = {"mass": 5750.0, "stiffness": 1e3, "damping": 1e6}
+    p = coupled_poles(*sprung_mass(body))
+    assert p.stable and (p.freq, p.zeta) == (0.0, 1.0)
+    assert sorted(p.eigenvalues.real) == pytest.approx([-1e6 / 5750.0, -1e-3], rel=1e-3)
+
+
 @pytest.mark.parametrize(
     "extra, says",
     [

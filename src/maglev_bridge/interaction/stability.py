@@ -177,8 +177,11 @@ def poles(A: np.ndarray, min_freq: float = 0.05) -> Poles:
 
 
 def poles_of(lam: np.ndarray, min_freq: float = 0.05) -> Poles:
-    """The least-damped oscillatory pole above ``min_freq`` [Hz] among eigenvalues ``lam``."""
+    """The least-damped oscillatory pole above ``min_freq`` [Hz] among eigenvalues ``lam``;
+    with none (an overdamped vehicle on a rigid guideway), frequency 0 and damping ratio 1."""
     osc = lam[lam.imag > 2 * np.pi * min_freq]
+    if not len(osc):
+        return Poles(eigenvalues=lam, freq=0.0, zeta=1.0, max_real=float(lam.real.max()))
     zeta = -osc.real / np.abs(osc)
     k = int(np.argmin(zeta))
     return Poles(
