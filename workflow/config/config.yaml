@@ -90,7 +90,7 @@ modal:
   fig13_wavelengths: [7.2, 6.0, 4.2]   # m; published: paper Fig. 13 / Table 2
   table2_wavelengths: [12.0, 9.6, 7.2, 6.0, 4.8, 4.2]   # m; assumed: the six local modes of Table 2 (values lost): the three named in the text and three longer ones
 vehicle: changsha               # -; assumed: the paper's train runs every case that names no vehicle (an entry of vehicles)
-vehicles:                       # what crosses the structures: a type (maglev_bridge.vehicle.registry) and its parameters (README "Vehicles")
+vehicles:                       # what crosses the structures: a type (maglev_bridge.vehicle.registry) and its parameters (README "Vehicles and benchmarks")
   changsha: {type: ems_modules}   # published: the paper's Changsha line 3-car train, the sections train, electromagnet and controller as they stand
   beijing_s1:                   # the Beijing Line S1 LMS train (CRRC Tangshan); only what differs from changsha
     type: ems_modules           # -; published: EMS levitation modules on the same LMS technology as changsha's (China Daily, 15 June 2017)
