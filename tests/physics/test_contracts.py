@@ -303,3 +303,15 @@ def test_moving_forces_through_the_pipeline_are_frybas_series(config):
     history_error = np.abs(h.bridge_disp - exact).max() / exact.max()
     assert abs(peak_error) < 1e-4 and history_error < 3e-4, (peak_error, history_error)
     assert np.abs(h.body_acc).max() == 0.0 and np.all(h.force == entry["force"])
+
+
+def test_the_schema_knows_exactly_the_registrys_vehicle_types():
+    """The config schema's ``vehicles.*.type`` enum and its per-type branches are the types
+    ``vehicle.registry`` builds (named in both: this keeps them one list)."""
+    from maglev_bridge.pipeline.config import load_schema
+    from maglev_bridge.vehicle.registry import TYPES
+
+    entry = load_schema()["properties"]["vehicles"]["additionalProperties"]
+    assert tuple(entry["properties"]["type"]["enum"]) == TYPES
+    branches = [b["if"]["properties"]["type"]["const"] for b in entry["allOf"]]
+    assert tuple(branches) == TYPES

@@ -26,6 +26,7 @@ import json
 from typing import Any
 
 from ..catalogue import STUDIES
+from ..vehicle.registry import EMS, SECTIONS
 
 
 def tree_copy(obj: Any) -> Any:
@@ -265,15 +266,13 @@ def vehicle_sections(
     own parameters, and the config sections its type reads (``vehicle.registry.SECTIONS``:
     ``ems_modules``' train, electromagnet and controller), each with the entry's overrides and
     then ``variant``'s (a model variant's entry) merged."""
-    from ..vehicle.registry import SECTIONS
-
     entry, variant = config["vehicles"][name], variant or {}
     own = SECTIONS[entry["type"]]
     out = {k: merge(merge(config[k], entry.get(k, {})), variant.get(k, {})) for k in own}
     return out | {"vehicle": {k: v for k, v in entry.items() if k not in own}}
 
 
-VEHICLE_SECTIONS = ("train", "electromagnet", "controller")  # what a vehicle entry may override
+VEHICLE_SECTIONS = SECTIONS[EMS]  # the config sections a vehicle entry may override
 
 
 def track_parameter_variants(config: dict[str, Any], s: dict[str, Any]) -> dict[str, dict]:
