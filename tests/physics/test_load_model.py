@@ -285,14 +285,13 @@ def test_continuous_rail_run_starts_at_rest_before_the_rail(config, vehicle):
     """Entry edge of a continuous F-rail: the run starts with the nose before the rail's start
     (not on the approach rail, which would begin with an unloaded rail under the magnets), so
     the first steps stay at the rated force; the magnet-seen shapes are zero there."""
-    from maglev_bridge.interaction.runner import run_case
+    from maglev_bridge.interaction.runner import run_case, run_sections
     from maglev_bridge.structure.bridge import model_basis
 
     track = config["track"] | {"rail_ends": "continuous"}
     basis = model_basis(config | {"track": track}, "A", 110.0, 0.5)
     x0 = basis["x_rail"][0]
-    sections = {k: config[k] for k in ("bridge", "train", "electromagnet", "controller")}
-    sections |= {
+    sections = run_sections(config) | {
         "track": track,
         "simulation": config["simulation"] | {"dt": 5e-4, "free_vibration": 0.1},
         "modal": {"truncation": "static"},  # dt = 5e-4 s resolves no pseudo-mode to 400 Hz
