@@ -315,3 +315,18 @@ def test_the_schema_knows_exactly_the_registrys_vehicle_types():
     assert tuple(entry["properties"]["type"]["enum"]) == TYPES
     branches = [b["if"]["properties"]["type"]["const"] for b in entry["allOf"]]
     assert tuple(branches) == TYPES
+
+
+def test_vehicle_layouts_at_their_edges(config):
+    """One moving force (``count`` left at 1) is a single point at the nose, of zero length;
+    two contacts exactly ``simulation.shape_step`` apart are accepted (the refusal starts
+    below the step, ``test_guards``)."""
+    from maglev_bridge.pipeline import config as cfg
+    from maglev_bridge.vehicle.registry import moving_force
+
+    train, law = moving_force({"force": 1e5})
+    assert train.point_x(3.0).tolist() == [3.0] and train.length == 0.0 and law.f0 == 1e5
+    step = config["simulation"]["shape_step"]
+    car = {"type": "sprung_mass", "mass": 5750.0, "stiffness": 1.0e6, "damping": 0.0,
+           "axle_spacing": step, "pitch_inertia": 1000.0}  # fmt: skip
+    cfg.validate(config | {"vehicles": config["vehicles"] | {"car": car}})
