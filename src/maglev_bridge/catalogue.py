@@ -1,4 +1,4 @@
-"""What the project builds, named once: the paper's two models and the studies.
+"""What the project builds, named once: the paper's two models and cut-offs, and the studies.
 
 The structures and models themselves are config entries (``structures``, ``models``: YAML,
 ``structure.bridge``); this module names the two the paper compares and the studies the
@@ -29,6 +29,11 @@ class PaperModels:
 
 
 PAPER = PaperModels()
+
+# The paper's low-pass cut-offs of the accelerations [Hz] (paper Figs. 9-10): its rows
+# (``*_acc20_*``, ``*_acc80_*`` of paper/reported.yaml), Figs. 9, 10, 12 and 16 and the
+# local-mode study (Figs. 14-15) read these; config ``metrics.lowpass`` must hold them.
+PAPER_LOWPASS = (20.0, 80.0)
 
 KINDS = ("speed_sweep", "sweep", "irregularity", "track_parameters", "composite")
 

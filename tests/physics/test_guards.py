@@ -227,23 +227,30 @@ BAD = {
         "train: {l_s: 0.9}",
         "config key 'train.l_s': 4 magnets of 0.9 m exceed the module pitch 3.2 m",
     ),
-    "one low-pass cut-off": (
+    "a low-pass cut-off the paper reads left out": (
         "metrics: {lowpass: [20.0]}",
-        "config key 'metrics.lowpass': [20.0] is too short",
-    ),
-    "three low-pass cut-offs": (
-        "metrics: {lowpass: [20.0, 80.0, 100.0]}",
-        "config key 'metrics.lowpass': [20.0, 80.0, 100.0] is too long",
+        "config key 'metrics.lowpass': [20.0] lacks the paper's cut-offs [80.0] Hz",
     ),
     "low-pass cut-offs reversed": (
-        "metrics: {lowpass: [80.0, 20.0]}",
-        "config key 'metrics.lowpass': [20.0, 80.0] was expected",
+        "metrics: {lowpass: [80.0, 50.0, 20.0]}",
+        "config key 'metrics.lowpass': [80.0, 50.0, 20.0] must ascend",
     ),
-    "a low-pass cut-off the result keys are not named for": (
-        "metrics: {lowpass: [25.0, 80.0]}",
-        "config key 'metrics.lowpass': [20.0, 80.0] was expected [the two low-pass cut-offs of "
-        "the accelerations, [low, high] [Hz]: the paper's (paper Figs. 9-10), which the result "
-        "keys",
+    "a low-pass cut-off twice": (
+        "metrics: {lowpass: [20.0, 80.0, 80.0]}",
+        "config key 'metrics.lowpass': [20.0, 80.0, 80.0] has non-unique elements",
+    ),
+    "a low-pass cut-off above the modal cut-off": (
+        "metrics: {lowpass: [20.0, 80.0, 200.0]}",
+        "config key 'modal.f_max': 150 Hz is below the 200 Hz low-pass cut-off",
+    ),
+    "a band whose keys are another result's": (
+        "metrics: {acc_bands: {peak: [2.0, 20.0]}}",
+        "config key 'metrics.acc_bands.peak': the band's result keys ['rail_acc_peak_freq', "
+        "'rail_acc_peak_amp'] are those of another result",
+    ),
+    "a band name no result key can carry": (
+        "metrics: {acc_bands: {high_band: [80.0, 90.0]}}",
+        "config key 'metrics.acc_bands': 'high_band' does not match",
     ),
     "a band reversed": (
         "metrics: {force_bands: {local: [75.0, 55.0]}}",

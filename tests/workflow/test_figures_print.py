@@ -90,7 +90,9 @@ def test_a_log_axis_of_any_span_is_labelled_without_overlap():
 def test_the_generic_study_chart_plots_against_the_swept_value():
     """``case_chart`` with ``swept``: the panels against the swept value, in its order, with
     the axis labelled and each panel's label from the scales (no raw key as a title); without
-    it, a bar per case on an axis labelled "case"; a case without a value is refused."""
+    it, a bar per case on an axis labelled "case"; without scales, a result key's label and
+    display unit from ``quantities``, any other column in SI under its name; a case without a
+    value is refused."""
     import pandas as pd
     import pytest
 
@@ -107,7 +109,11 @@ def test_the_generic_study_chart_plots_against_the_swept_value():
     assert ax.get_title(loc="left") == ""
     assert list(ax.lines[0].get_ydata()) == [3, 2, 1]
     bars = case_bars(**case_chart(csv, ["rail_acc80_max"], {})).axes[0]
-    assert bars.get_xlabel() == "case" and bars.get_ylabel() == "rail_acc80_max"
+    assert bars.get_xlabel() == "case" and bars.get_ylabel() == "F-rail acc., 80 Hz [m/s²]"
+    defl = csv.assign(bridge_defl_max=[1e-3, 2e-3, 3e-3], mine=[4, 5, 6])
+    data = case_chart(defl, ["bridge_defl_max", "mine"])
+    assert data["ylabels"] == {"bridge_defl_max": "bridge deflection [mm]", "mine": "mine"}
+    assert list(data["columns"]["bridge_defl_max"]) == [1.0, 2.0, 3.0]
     with pytest.raises(ValueError, match=r"no value for the cases \['A_z4_100'\]"):
         case_chart(
             csv,

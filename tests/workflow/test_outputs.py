@@ -1,5 +1,6 @@
 """Outputs a newcomer can read: every key of results/metrics/*.json and every column of the
-result tables is documented with its unit (workflow/schemas/outputs.yaml -> results/README.md)."""
+result tables is documented with its unit (maglev_bridge.quantities and
+workflow/schemas/outputs.yaml -> results/README.md)."""
 
 from pathlib import Path
 
@@ -12,17 +13,23 @@ ROOT = Path(__file__).resolve().parents[2]
 SCHEMA = yaml.safe_load((ROOT / "workflow/schemas/outputs.yaml").read_text())
 
 
-def test_every_result_key_and_column_is_documented(comparison):
+def test_every_result_key_and_column_is_documented(comparison, config):
     """The default DAG's results (brought up to date by the ``comparison`` fixture)."""
-    assert undocumented(SCHEMA, ROOT, set(REPORTED)) == []
-    assert (ROOT / "results/README.md").read_text() == readme(SCHEMA)
+    assert undocumented(SCHEMA, ROOT, set(REPORTED), config["metrics"]) == []
+    assert (ROOT / "results/README.md").read_text() == readme(SCHEMA, config["metrics"])
 
 
-def test_an_undocumented_column_is_found(tmp_path):
+def test_an_undocumented_column_is_found(tmp_path, config):
+    """A column no row declares, and one of a cut-off the config does not run."""
     table = tmp_path / "results/studies/speed_sweep.csv"
     table.parent.mkdir(parents=True)
-    table.write_text("case,model,speed_kmh,new_column\nA_100,A,100,1\n")
-    assert undocumented(SCHEMA, tmp_path, set(REPORTED)) == [f"{table}: new_column"]
+    table.write_text("case,model,speed_kmh,new_column,bridge_acc50_max\nA_100,A,100,1,2\n")
+    assert undocumented(SCHEMA, tmp_path, set(REPORTED), config["metrics"]) == [
+        f"{table}: new_column",
+        f"{table}: bridge_acc50_max",
+    ]
+    fifty = config["metrics"] | {"lowpass": [20.0, 50.0, 80.0]}
+    assert undocumented(SCHEMA, tmp_path, set(REPORTED), fifty) == [f"{table}: new_column"]
 
 
 def test_the_results_diff_finds_a_relative_change_above_its_tolerance(tmp_path):
@@ -53,11 +60,10 @@ def test_the_results_diff_finds_a_relative_change_above_its_tolerance(tmp_path):
     assert diff.compare(old, tmp_path / "same")[1] == [f"{tmp_path / 'same/sim/A.npz'}: missing"]
 
 
-def test_the_results_readme_gives_each_vertical_channel_its_direction():
+def test_the_results_readme_gives_each_vertical_channel_its_direction(config):
     """The structure's motions downward positive, the train's accelerations and force upward
     (they were all said to be downward)."""
-    root = Path(__file__).resolve().parents[2]
-    text = readme(yaml.safe_load((root / "workflow/schemas/outputs.yaml").read_text()))
+    text = readme(SCHEMA, config["metrics"])
     assert "`bridge_disp`, `bridge_acc`, `rail_disp`, `rail_acc`, `residual_disp` downward" in text
     assert "`body_acc`, `frame_acc`, `force` upward (on the train)" in text
     assert "accelerations are downward positive" not in text

@@ -160,3 +160,43 @@ def test_readme_study_walkthrough(tmp_path):
     acc = table["rail_acc80_max"]
     assert acc["A_100"] > acc["A_z3_100"] > acc["A_z4_100"]  # more damping, less resonance
     assert (tmp_path / "results/runs/damping/figures/study_damping.png").stat().st_size > 10_000
+
+
+def test_a_third_low_pass_cut_off_runs_to_the_sweep_and_the_readme(smoke_run, tmp_path):
+    """The smoke config's ``metrics.lowpass: [20, 50, 80]`` (one cut-off beyond the paper's):
+    every run's metrics, the speed-sweep table and figure and results/README.md carry the
+    50 Hz rows, and the table's 50 Hz value is the stored record low-passed at 50 Hz (not a
+    neighbour's column)."""
+    import json
+
+    import numpy as np
+    import pandas as pd
+
+    from conftest import SMOKE, snakemake_in
+    from maglev_bridge.analysis.signals import lowpass
+    from maglev_bridge.pipeline.io import load_npz
+    from maglev_bridge.report.study_figures import speed_sweep
+
+    work = tmp_path / "w"
+    shutil.copytree(smoke_run, work, symlinks=True)
+    out = work / SMOKE_RESULTS
+    targets = [f"{SMOKE_RESULTS}/{p}" for p in (
+        "studies/speed_sweep.csv", "figures/study_speed_sweep.png", "README.md")]  # fmt: skip
+    run = snakemake_in(work, *targets, *SMOKE)
+    assert run.returncode == 0, run.stderr[-3000:]
+    metrics = json.loads((out / "metrics/A_100.json").read_text())
+    assert [k for k in metrics if k.startswith("rail_acc") and k.endswith("0_max")] == [
+        "rail_acc20_max", "rail_acc50_max", "rail_acc80_max"]  # fmt: skip
+    table = pd.read_csv(out / "studies/speed_sweep.csv")
+    assert list(table["speed_kmh"]) == [90, 100, 90, 100]
+    row = table.set_index("case").loc["A_90"]
+    sim, _ = load_npz(out / "sim/A_90.npz")
+    dt = float(sim["t"][1] - sim["t"][0])
+    for line in ("bridge", "rail"):
+        direct = np.abs(lowpass(sim[f"{line}_acc"].astype(float), dt, 50.0)).max()
+        assert row[f"{line}_acc50_max"] == pytest.approx(direct, rel=1e-5)  # csv: 6 digits
+        assert row[f"{line}_acc50_max"] not in (row[f"{line}_acc20_max"], row[f"{line}_acc80_max"])
+    titles = [r.get("title") for r in speed_sweep(table, [])["rows"]]
+    assert "max acceleration, 50 Hz low-pass" in titles
+    readme = (out / "README.md").read_text()
+    assert "| `bridge_acc50_max` | m/s^2 |" in readme and "after the 50 Hz" in readme

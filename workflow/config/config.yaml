@@ -257,7 +257,7 @@ uq:                             # bands and Sobol' indices per scenario (load mo
     folds: 8                    # -; assumed: held-out folds of the validation (12 runs each)
 
 metrics:                        # post-processing (maglev_bridge.analysis.metrics)
-  lowpass: [20.0, 80.0]         # Hz; published: paper Figs. 9-10 (4th-order zero-phase Butterworth assumed); fixed by the schema: the result keys (*_acc20_max, *_acc80_max) are named for it
+  lowpass: [20.0, 80.0]         # Hz; published: paper Figs. 9-10 (4th-order zero-phase Butterworth assumed); add any cut-off (ascending, keeping the paper's): each is a result key per line, a study column and a speed-sweep panel
   spectrum_resolution: 0.01     # Hz; assumed: zero-padded line spacing (the record starts and ends at rest)
   side_band_width: 15.0         # Hz; assumed: neighbouring bands that set the floor of a peak's prominence
   prominence: 3.0               # -; assumed: a "distinct peak" stands 3x above its neighbourhood's median

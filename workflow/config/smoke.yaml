@@ -14,3 +14,8 @@ cases:
   B_100: {model: B, speed_kmh: 100.0}
   A_100_L7.2: {model: A, speed_kmh: 100.0, local_wavelengths: [7.2]}   # global modes + the 7.2 m local pair
 run: smoke
+metrics:
+  lowpass: [20.0, 50.0, 80.0]   # Hz; smoke only: a cut-off beyond the paper's, so every smoke run carries its rows
+studies:
+  speed_sweep:
+    speeds_kmh: {start: 90.0, stop: 100.0, step: 10.0}   # km/h; smoke only: two speeds

@@ -34,7 +34,7 @@ from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.folders import results_folder
 from maglev_bridge.pipeline.guards import modal_memory_mb, run_size
 from maglev_bridge.structure.residual import run_modal
-from maglev_bridge.catalogue import PAPER, STUDIES
+from maglev_bridge.catalogue import PAPER, PAPER_LOWPASS, STUDIES
 from maglev_bridge.pipeline import provenance as prov
 from snakemake.iocontainers import Wildcards
 from maglev_bridge.report.registry import FIGURES as FIGURE_SPECS

@@ -4,7 +4,7 @@
 # file is an input, so a style change redraws them. The study figures are drawn by their study
 # rules (studies.smk).
 SPECTRA = {"resolution": config["metrics"]["spectrum_resolution"]}
-LOW, HIGH = config["metrics"]["lowpass"]
+LOW, HIGH = PAPER_LOWPASS  # the paper's figures: its cut-offs
 SIMS = {"sim_a": case_sim(PAPER.track), "sim_b": case_sim(PAPER.no_track)}
 LOCAL = {"study_npz": res("local/study.npz"), "study_json": res("metrics/local_modes.json")}
 LOCAL_SIM = res(f"sim/{config['paper']['local_study_case']}.npz")

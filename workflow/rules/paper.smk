@@ -12,7 +12,7 @@ rule paper_values:
         manifest=manifest("paper_values"),
     params:
         **job_params("paper_values", metrics={k: config["metrics"][k] for k in (
-            "lowpass", "spectrum_resolution", "acc_bands")},
+            "spectrum_resolution", "acc_bands")},
             module_pitch=config["train"]["module_pitch"],
             support_spacing=config["track"]["support_spacing"], sweep_step_kmh=sweep_step_kmh(),
             design_choice=design_choice(), physical_range=config.get("studies", {}).get(
@@ -61,7 +61,7 @@ rule outputs:
         md=res("README.md"),
         manifest=manifest("outputs"),
     params:
-        **job_params("outputs"),
+        **job_params("outputs", metrics=config["metrics"]),
     log:
         res("logs/outputs.log"),
     conda:

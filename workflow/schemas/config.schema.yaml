@@ -323,12 +323,12 @@ properties:
     $defs:
       band: {type: array, minItems: 2, maxItems: 2, items: {type: number, minimum: 0, maximum: 1000}}
     properties:
-      lowpass: {type: array, minItems: 2, maxItems: 2, items: {type: number, exclusiveMinimum: 0, maximum: 1000}, const: [20.0, 80.0], description: "the two low-pass cut-offs of the accelerations, [low, high] [Hz]: the paper's (paper Figs. 9-10), which the result keys (outputs.yaml: *_acc20_max, *_acc80_max), the studies and the paper's rows are named for"}
+      lowpass: {type: array, minItems: 1, maxItems: 8, uniqueItems: true, items: {type: number, minimum: 0.1, maximum: 1000}, description: "the low-pass cut-offs of the accelerations, ascending [Hz]: one result key per loaded line and cut-off (quantities: {line}_acc{cutoff}_max); must hold the paper's (catalogue.PAPER_LOWPASS, paper Figs. 9-10), which its rows and figures read"}
       spectrum_resolution: {type: number, exclusiveMinimum: 0, maximum: 1, description: "zero-padded spectral line spacing [Hz]"}
       side_band_width: {type: number, exclusiveMinimum: 0, maximum: 100, description: "width of the neighbouring bands of a peak [Hz]"}
       prominence: {type: number, minimum: 1, maximum: 100, description: "height over the neighbourhood median that makes a peak distinct [-]"}
-      acc_bands: {type: object, additionalProperties: {$ref: "#/properties/metrics/$defs/band"}, description: "named acceleration spectrum bands [Hz]"}
-      force_bands: {type: object, additionalProperties: {$ref: "#/properties/metrics/$defs/band"}, description: "named force spectrum bands [Hz]"}
+      acc_bands: {type: object, propertyNames: {pattern: "^[a-z][a-z0-9]*$"}, additionalProperties: {$ref: "#/properties/metrics/$defs/band"}, description: "named acceleration spectrum bands [Hz]"}
+      force_bands: {type: object, propertyNames: {pattern: "^[a-z][a-z0-9]*$"}, additionalProperties: {$ref: "#/properties/metrics/$defs/band"}, description: "named force spectrum bands [Hz]"}
       ringing_limit: {type: number, minimum: 0, maximum: 1, description: "largest share of a channel's peak left over the last period of its lowest band's peak at the record's end before the metrics and the paper warn that its spectrum is of a cut record [-]"}
 
   paper:

@@ -5,4 +5,4 @@ from maglev_bridge.pipeline.provenance import job
 
 sm = snakemake  # noqa: F821 (snakemake is injected)
 with job(sm):
-    outputs_stage(sm.input.schema, sm.output.md)
+    outputs_stage(sm.input.schema, sm.params.metrics, sm.output.md)

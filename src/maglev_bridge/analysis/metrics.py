@@ -1,18 +1,20 @@
 """Scalar metrics of a coupled run (SI), as the paper reads its figures.
 
 Conventions: deflections and accelerations are mid-span, downward positive; "max" is the
-largest value (deflection) or the largest magnitude (acceleration) over the record; accelerations
-are zero-phase low-passed at 20 and 80 Hz first (``signals.lowpass``). Spectra are single-sided
-amplitudes, zero-padded to ``resolution`` about a baseline: 0 for accelerations, the rated value
-for force and gap (``signals.amplitude_spectrum``), up to the highest line a band summary
-reads (top band edge plus the side-band width). The suspension force and gap of the figures
-and fluctuation statistics are those of the leading force point (module 1, magnet 1); the
-statistics over all points are given as well. A "distinct" spectral peak in a band is one whose
-height is at least ``prominence`` times the median level of the neighbouring bands.
-The spectra assume a record that ends at rest; ``*_end_share`` measures how far it is from
-that (``signals.end_share`` over the last period of the peak in the channel's lowest band),
-and ``end_share_warnings`` names those above ``ringing_limit``: their spectral amplitudes hold
-for this record length only (config simulation.free_vibration).
+largest value (deflection) or the largest magnitude (acceleration) over the record;
+accelerations are zero-phase low-passed at each cut-off of ``lowpass`` first
+(``signals.lowpass``). Spectra are single-sided amplitudes, zero-padded to ``resolution`` about
+a baseline: 0 for accelerations, the rated value for force and gap
+(``signals.amplitude_spectrum``), up to the highest line a band summary reads (top band edge
+plus the side-band width). The suspension force and gap of the figures and fluctuation
+statistics are those of the leading force point (module 1, magnet 1); the statistics over all
+points are given as well. A "distinct" spectral peak in a band is one whose height is at least
+``prominence`` times the median level of the neighbouring bands. The spectra assume a record
+that ends at rest; ``*_end_share`` measures how far it is from that (``signals.end_share`` over
+the last period of the peak in the channel's lowest band), and ``end_share_warnings`` names
+those above ``ringing_limit``: their spectral amplitudes hold for this record length only
+(config simulation.free_vibration). Every key is a row of ``quantities`` (unit, sign, meaning);
+``run_metrics`` refuses one it does not declare.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import quantities
 from .signals import amplitude_spectrum, band_peak, end_share, lowpass
 
 
@@ -119,4 +122,9 @@ def run_metrics(
     out["end_share_warnings"] = [
         k for k in sorted(out) if k.endswith("_end_share") and out[k] > cfg["ringing_limit"]
     ]
+    declared = quantities.run_keys(lines, cfg)
+    if sorted(out) != sorted(declared):
+        extra, missing = sorted(set(out) - set(declared)), sorted(set(declared) - set(out))
+        raise ValueError(f"run metrics not declared in maglev_bridge.quantities.RUN: {extra}; "
+                         f"declared but not computed: {missing}")  # fmt: skip
     return out

@@ -7,6 +7,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .. import quantities
+
 if TYPE_CHECKING:
     import pandas as pd
 
@@ -26,26 +28,14 @@ def resonance_speeds(
     return sorted(out)
 
 
-SWEEP_COLUMNS = (
-    "bridge_defl_max",
-    "bridge_acc20_max",
-    "bridge_acc80_max",
-    "rail_acc20_max",
-    "rail_acc80_max",
-    "rail_local_defl_max",
-    "force_std",
-    "gap_std",
-    "force_local_amp",
-    "bridge_acc_local_amp",
-)
-
-
 def metric_rows(metrics: list[dict[str, Any]], **extra: Any) -> list[dict[str, Any]]:
-    """One row per run with the common columns (NaN where a model has no F-rail)."""
+    """One row per run with the study columns of ``quantities.STUDY_COLUMNS`` for the runs'
+    low-pass cut-offs (NaN where a model has no F-rail)."""
+    columns = quantities.study_columns(quantities.cutoffs([k for m in metrics for k in m]))
     rows = []
     for m in metrics:
         row = {"case": m["case"], "model": m["model"], "speed_kmh": 3.6 * m["speed"]}
-        row |= {c: m.get(c, np.nan) for c in SWEEP_COLUMNS}
+        row |= {c: m.get(c, np.nan) for c in columns}
         rows.append(row | extra)
     return rows
 

@@ -107,17 +107,18 @@ def run_case_in_process(config: dict[str, Any], name: str):
     return case_run(basis, basis_meta, case, case_sections(config, variants, case), name)
 
 
-OUTPUTS = ROOT / "workflow" / "schemas" / "outputs.yaml"  # every result key, unit, meaning
+def metrics_table(metrics: dict[str, Any], metrics_cfg: dict[str, Any] | None = None) -> str:
+    """The metrics of a run as an aligned table: name, value, unit and meaning (the rows of
+    ``maglev_bridge.quantities``, as ``results/README.md``; ``metrics_cfg`` adds the bands'
+    ranges); a key without a row shows "?"."""
+    from .. import quantities
 
+    def row(k: str, v: Any) -> tuple[str, ...]:
+        q = quantities.describe(k, metrics_cfg) if quantities.match(k) else None
+        text = f"{v:.6g}" if isinstance(v, float) else str(v)
+        return (k, text, q.unit, q.meaning) if q else (k, text, "?", "?")
 
-def metrics_table(metrics: dict[str, Any]) -> str:
-    """The metrics of a run as an aligned table: name, value, unit and meaning (from
-    ``workflow/schemas/outputs.yaml``, as ``results/README.md``)."""
-    import yaml
-
-    known = yaml.safe_load(OUTPUTS.read_text())["quantities"]
-    rows = [(k, f"{v:.6g}" if isinstance(v, float) else str(v), *known.get(k, ["?", "?"]))
-            for k, v in metrics.items()]  # fmt: skip
+    rows = [row(k, v) for k, v in metrics.items()]
     width = max(len(k) for k, *_ in rows)
     return "\n".join(f"{k:<{width}}  {v:>12}  {u:<6} {m}" for k, v, u, m in rows)
 
@@ -142,7 +143,7 @@ def cmd_run(args: argparse.Namespace) -> int:
     io.save_npz(out, history.arrays(), meta, compress=False, single=SINGLE)
     metrics_stage(out, config["metrics"], out.with_suffix(".json"))  # rule metrics' own stage
     metrics = io.load_json(out.with_suffix(".json"))
-    print(metrics_table(metrics))
+    print(metrics_table(metrics, config["metrics"]))
     print(f"wrote {out} and {out.with_suffix('.json')}")
     return 0
 

@@ -13,8 +13,10 @@ from typing import Any
 
 import numpy as np
 
+from .. import quantities
 from ..analysis.compare import MEASURES
 from ..analysis.identification import set_key
+from ..catalogue import PAPER_LOWPASS
 from ..errors import ParameterError
 from ..interaction import timestep
 from ..interaction.stability import coupled_poles
@@ -72,12 +74,25 @@ def _imported_messages(
 
 def _ordering_messages(config: dict[str, Any], variants: dict[str, dict]) -> list[str]:
     """Cross-field rules the schema cannot state, each naming its key: every spectrum band
-    and the gap limits ascending; the rated gap within the gap limits (for every variant's
-    ``electromagnet.c0``); the modal cut-off at or above the higher low-pass cut-off (the
-    80 Hz rows need the modes below it) and below the pseudo-modes'; positions on a span
+    and the gap limits ascending; the low-pass cut-offs ascending and holding the paper's;
+    the rated gap within the gap limits (for every variant's ``electromagnet.c0``); the modal
+    cut-off at or above the highest low-pass cut-off (its rows need the modes below it) and
+    below the pseudo-modes'; positions on a span
     (diaphragms, bearings) unique."""
     out = []
-    high = config["metrics"]["lowpass"][1]  # the schema fixes both (the result keys' names)
+    lowpass = config["metrics"]["lowpass"]
+    high = max(lowpass)
+    if list(lowpass) != sorted(lowpass):
+        out.append(f"config key 'metrics.lowpass': {lowpass} must ascend")
+    for band, keys in quantities.clashes(config["metrics"]).items():
+        group = "acc_bands" if band in config["metrics"]["acc_bands"] else "force_bands"
+        out.append(f"config key 'metrics.{group}.{band}': the band's result keys {keys} are "
+                   "those of another result (quantities); name it otherwise")  # fmt: skip
+    lacking = [f for f in PAPER_LOWPASS if f not in lowpass]
+    if lacking:
+        out.append(f"config key 'metrics.lowpass': {lowpass} lacks the paper's cut-offs "
+                   f"{lacking} Hz (catalogue.PAPER_LOWPASS: its rows and Figs. 9-10 read them); "
+                   "keep them and add others")  # fmt: skip
     for group in ("acc_bands", "force_bands"):
         for name, (lo, hi) in config["metrics"][group].items():
             if not lo < hi:
@@ -114,7 +129,7 @@ def _ordering_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
     if f_max < high:
         out.append(
             f"config key 'modal.f_max': {f_max:g} Hz is below the {high:g} Hz low-pass cut-off "
-            f"(metrics.lowpass): the 80 Hz rows and Table 2's local modes need the modes up to "
+            f"(metrics.lowpass): its rows and Table 2's local modes need the modes up to "
             f"it (allowed range [{high:g}, 1000])"
         )
     aug = config["modal"]["augmented_f_max"]

@@ -7,7 +7,7 @@ from typing import Any
 
 from ..analysis import local_study, metrics
 from ..analysis.modal_facts import summary
-from ..catalogue import PAPER
+from ..catalogue import PAPER, PAPER_LOWPASS
 from . import io
 from .log import log
 
@@ -53,7 +53,7 @@ def local_study_stage(
         meta,
         wavelengths,
         damping,
-        min(metrics_cfg["lowpass"]),
+        PAPER_LOWPASS[0],
         metrics_cfg["spectrum_resolution"],
     )
     io.save_npz(npz, arrays, {"case": meta["case"], "wavelengths": wavelengths}, compress=False)

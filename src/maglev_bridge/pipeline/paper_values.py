@@ -20,7 +20,7 @@ import numpy as np
 
 from ..analysis.signals import amplitude_spectrum, band_peak, lowpass
 from ..analysis.studies import resonance_speeds
-from ..catalogue import PAPER
+from ..catalogue import PAPER, PAPER_LOWPASS
 from . import io
 
 
@@ -47,9 +47,10 @@ def speed_sweep_values(
 def bridge_lines(
     sim_npz: str | Path, modes_csv: str | Path, metrics_cfg: dict[str, Any], pitch: float
 ) -> dict[str, Any]:
-    """Largest lines of a run's bridge acceleration after the upper low-pass."""
+    """Largest lines of a run's bridge acceleration after the paper's upper low-pass
+    (``catalogue.PAPER_LOWPASS``)."""
     run, meta = io.load_npz(sim_npz)
-    low, high = metrics_cfg["lowpass"]
+    low, high = PAPER_LOWPASS
     dt = float(run["t"][1] - run["t"][0])
     freq, amp = amplitude_spectrum(
         lowpass(run["bridge_acc"].astype(float), dt, high), dt, metrics_cfg["spectrum_resolution"]

@@ -20,6 +20,8 @@ from matplotlib.ticker import (  # noqa: E402
     NullFormatter,
 )
 
+from .. import quantities  # noqa: E402
+
 LINE_STYLES = ("-", "--", (0, (1, 1)), "-.")
 PHASE_COLOURS = {"entering": "tab:green", "covering": "0.6", "leaving": "tab:purple"}
 
@@ -271,14 +273,6 @@ def forest(rows: list[dict], scenarios: list[str]) -> Figure:
     return finish(fig)
 
 
-ROW_WORDS = {  # run rows in words for figure legends
-    "bridge_defl_max": "bridge deflection",
-    "bridge_acc80_max": "bridge acc., 80 Hz",
-    "rail_acc80_max": "F-rail acc., 80 Hz",
-    "force_std": "suspension-force std",
-}
-
-
 def composite_chart(
     k: np.ndarray,
     f1_diff: np.ndarray,
@@ -303,7 +297,7 @@ def composite_chart(
         b.plot(k, f, style, label=name)
     b.set_ylabel("frequency [Hz]")
     for name, r in relative.items():
-        c.plot(k, 100 * r, "o-", label=ROW_WORDS.get(name, name))
+        c.plot(k, 100 * r, "o-", label=quantities.describe(name).label or name)
     c.axhline(0.0, color="0.3", lw=0.8)
     c.set_ylabel("change from uz-only beds [%]")
     c.set_xscale("log")

@@ -9,11 +9,15 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-ACC = "acc. [m/s$^2$]"
+from .. import quantities as qty
+
+ACC = qty.axis_label("bridge_acc20_max", "acc.")
 
 
-def _by_model(table: pd.DataFrame, column: str, scale=1.0, what="bridge"):
-    """(speed [km/h], value, label) per model of the table (in its order) that has the column."""
+def _by_model(table: pd.DataFrame, column: str, what="bridge"):
+    """(speed [km/h], value as shown, label) per model of the table (in its order) that has the
+    column; the value in the unit ``quantities.shown`` gives it."""
+    scale = qty.shown(column)[0]
     lines = []
     for m in dict.fromkeys(table["model"]):
         t = table[table["model"] == m]
@@ -24,45 +28,42 @@ def _by_model(table: pd.DataFrame, column: str, scale=1.0, what="bridge"):
     return lines
 
 
+def _acc_panels(table: pd.DataFrame, lines) -> list[dict[str, Any]]:
+    """One panel per low-pass cut-off of the table's columns (``quantities.cutoffs``): the
+    lines ``lines(column, what)`` of each loaded line."""
+    return [
+        {"lines": [ln for line, what in qty.LINES.items()
+                   for ln in lines(f"{line}_acc{fc}_max", what)],
+         "ylabel": ACC, "title": f"max acceleration, {fc} Hz low-pass", "logy": True}
+        for fc in qty.cutoffs(list(table.columns))
+    ]  # fmt: skip
+
+
 def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, Any]:
     """Responses against speed; dashed: resonance speeds f = v / lambda (``marks``)."""
     t = csv
-
-    def rail(column):
-        return _by_model(t, column, what="F-rail")
-
     rows = [
         {
-            "lines": _by_model(t, "bridge_defl_max", 1e3),
-            "ylabel": "max deflection [mm]",
+            "lines": _by_model(t, "bridge_defl_max"),
+            "ylabel": qty.axis_label("bridge_defl_max", "max deflection"),
             "vlines": [(v, label) for v, label in marks],
             "numbered_marks": True,
             "title": "mid-span bridge deflection",
         },
-        {"lines": _by_model(t, "daf"), "ylabel": "DAF [-]", "title": "dynamic amplification"},
-        {
-            "lines": _by_model(t, "bridge_acc20_max") + rail("rail_acc20_max"),
-            "ylabel": ACC,
-            "title": "max acceleration, 20 Hz low-pass",
-            "logy": True,
-        },
-        {
-            "lines": _by_model(t, "bridge_acc80_max") + rail("rail_acc80_max"),
-            "ylabel": ACC,
-            "logy": True,
-            "title": "max acceleration, 80 Hz low-pass",
-        },
+        {"lines": _by_model(t, "daf"), "ylabel": qty.axis_label("daf", "DAF"),
+         "title": "dynamic amplification"},
+        *_acc_panels(t, lambda column, what: _by_model(t, column, what)),
         {
             "lines": _by_model(t, "force_std", what="force"),
-            "ylabel": "std [N]",
+            "ylabel": qty.axis_label("force_std", "std"),
             "title": "suspension-force fluctuation (leading point)",
         },
         {
-            "lines": _by_model(t, "gap_std", 1e3, what="gap"),
-            "ylabel": "std [mm]",
+            "lines": _by_model(t, "gap_std", what="gap"),
+            "ylabel": qty.axis_label("gap_std", "std"),
             "title": "gap fluctuation (leading point)",
         },
-    ]
+    ]  # fmt: skip
     for r in rows[1:]:
         r["vlines"] = [(v, "") for v, _ in marks]
     for r in rows:
@@ -80,23 +81,19 @@ def structures_vs_speed(csv: pd.DataFrame) -> dict[str, Any]:
     style = {m: {"color": f"C{k}", "marker": "osD^v"[k % 5], "mfc": "none", "ms": 4 + 2 * (k % 2)}
              for k, m in enumerate(models)}  # fmt: skip
 
-    def lines(column, what, ls="-", scale=1.0):
+    def lines(column, what):
+        ls = "--" if column.startswith("rail_") else "-"
         return [
             (x, y, label, style[label.split("model ")[1]] | {"ls": ls})
-            for x, y, label in _by_model(csv, column, scale, what)
+            for x, y, label in _by_model(csv, column, what)
         ]
 
-    def both(band):
-        return lines(f"bridge_{band}_max", "bridge") + lines(f"rail_{band}_max", "F-rail", "--")
-
     rows = [
-        {"lines": lines("bridge_defl_max", "bridge", scale=1e3), "ylabel": "max defl. [mm]",
+        {"lines": lines("bridge_defl_max", "bridge"),
+         "ylabel": qty.axis_label("bridge_defl_max", "max defl."),
          "title": "bridge deflection at the output point"},
-        {"lines": both("acc20"), "ylabel": ACC, "title": "max acceleration, 20 Hz low-pass",
-         "logy": True},
-        {"lines": both("acc80"), "ylabel": ACC, "title": "max acceleration, 80 Hz low-pass",
-         "logy": True},
-        {"lines": lines("force_std", "force"), "ylabel": "std [N]",
+        *_acc_panels(csv, lines),
+        {"lines": lines("force_std", "force"), "ylabel": qty.axis_label("force_std", "std"),
          "title": "suspension-force fluctuation (leading point)"},
     ]  # fmt: skip
     for r in rows:
@@ -106,15 +103,9 @@ def structures_vs_speed(csv: pd.DataFrame) -> dict[str, Any]:
 
 def irregularity_spread(csv: pd.DataFrame) -> dict[str, Any]:
     """Each response on the smooth guideway (square) and per random profile (dots)."""
-    columns = [
-        ("bridge_defl_max", 1e3, "bridge defl. [mm]"),
-        ("bridge_acc20_max", 1.0, "bridge acc. 20 Hz [m/s$^2$]"),
-        ("bridge_acc80_max", 1.0, "bridge acc. 80 Hz [m/s$^2$]"),
-        ("rail_acc80_max", 1.0, "F-rail acc. 80 Hz [m/s$^2$]"),
-        ("force_std", 1.0, "force std [N]"),
-        ("gap_std", 1e3, "gap std [mm]"),
-    ]
-    return {"table": csv, "columns": columns}
+    keys = ["bridge_defl_max", "bridge_acc20_max", "bridge_acc80_max", "rail_acc80_max",
+            "force_std", "gap_std"]  # fmt: skip
+    return {"table": csv, "columns": [(k, qty.shown(k)[0], qty.axis_label(k)) for k in keys]}
 
 
 def track_parameters(csv: pd.DataFrame) -> dict[str, Any]:
@@ -177,12 +168,13 @@ def uq_forest(
 def case_chart(
     csv: pd.DataFrame,
     columns: list[str],
-    scales: dict[str, list],
+    scales: dict[str, list] | None = None,
     swept: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Any study table: one panel per column. ``scales``: column -> [factor, label] for
-    display (e.g. ``bridge_defl_max: [1000.0, "max deflection [mm]"]``); columns without one
-    are shown in SI under their own name. ``swept``: what the study varies, ``{label: "zeta
+    display (e.g. ``bridge_defl_max: [1000.0, "max deflection [mm]"]``); a column without
+    one is shown as ``quantities`` gives it (its label and display unit), or in SI under its
+    own name when it is not a declared result key. ``swept``: what the study varies, ``{label: "zeta
     [-]", values: {case: value}}`` (each case's value) or ``{label, column}`` (a column of the
     table, e.g. ``speed_kmh``): the panels then plot against it; without it, one bar per
     case."""
@@ -198,6 +190,10 @@ def case_chart(
             x = csv["case"].map(swept["values"]).to_numpy(float)
         order = np.argsort(x, kind="stable")
         table, x = csv.iloc[order], x[order]
+    scales = {c: scales[c] for c in scales or {}}
+    for c in columns:
+        if c not in scales and qty.match(c):
+            scales[c] = [qty.shown(c)[0], qty.axis_label(c)]
     return {
         "labels": list(table["case"]),
         "columns": {c: scales.get(c, [1.0])[0] * table[c].to_numpy() for c in columns},
