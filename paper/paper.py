@@ -22,6 +22,7 @@ import pandas as pd
 import yaml
 from IPython.display import HTML, Markdown, display
 
+from maglev_bridge import quantities as qty
 from maglev_bridge.pipeline import io
 from maglev_bridge.report import placeholders, print_tables
 from maglev_bridge.report.registry import FIGURES
@@ -87,6 +88,13 @@ def figure(stem, extra=""):
 def inline(text):
     """Markdown of one paragraph as inline HTML (code, emphasis, links)."""
     return mistune.html(text).strip().removeprefix("<p>").removesuffix("</p>")
+
+
+def shown(df, columns):
+    """``columns`` of ``df`` as figures show them (``maglev_bridge.quantities``): in their
+    display unit, headed by their label and unit."""
+    scaled = df.assign(**{c: df[c] * qty.shown(c)[0] for c in columns})
+    return scaled.rename(columns={c: qty.axis_label(c) for c in columns})
 
 
 def table(df, caption, colour=None, uuid=None, styles=()):
@@ -207,12 +215,8 @@ if have("studies/convergence.csv"):
             if worst > cut_off_worst.get(t, (0.0, ""))[0]:
                 cut_off_worst[t] = (worst, f"{which} {model}")
     conv["dt"] = conv["dt"].map(lambda x: f"{x:.3g} s")
-    conv["bridge_defl_max"] = conv["bridge_defl_max"] * mm
-    conv = conv.rename(columns={"bridge_acc80_max": "bridge acc. 80 Hz [m/s²]",
-                                "rail_acc80_max": "F-rail acc. 80 Hz [m/s²]",
-                                "bridge_defl_max": "bridge defl. [mm]", "f_max": "cut-off [Hz]",
-                                "force_std": "force std [N]", "force_low_amp": "force 1.7 Hz [N]",
-                                "force_local_amp": "force 55-75 Hz [N]"})
+    conv = shown(conv, [*cols, "bridge_defl_max", "force_low_amp"]).rename(
+        columns={"f_max": qty.axis_label("f_max", "cut-off")})
     display(Markdown(
         "*Convergence of the 80 Hz peaks, the force metrics and the deflection* "
         "(`studies/convergence.csv`): each set and model at 2 dt, dt and dt / 2, with the "
@@ -482,11 +486,7 @@ if have("studies/viaduct.csv"):
     rows = {"bridge_defl_max": "bridge_defl_A", "bridge_acc20_max": "bridge_acc20_A",
             "bridge_acc80_max": "bridge_acc80_A", "rail_acc20_max": "rail_acc20_A",
             "rail_acc80_max": "rail_acc80_A"}
-    words = {"bridge_defl_max": "bridge deflection",
-             "bridge_acc20_max": "bridge acceleration (20 Hz)",
-             "bridge_acc80_max": "bridge acceleration (80 Hz)",
-             "rail_acc20_max": "F-rail acceleration (20 Hz)",
-             "rail_acc80_max": "F-rail acceleration (80 Hz)"}
+    words = {m: qty.describe(m).label for m in rows}
     tolerances = {m: REPORTED[r]["tolerance"]["rel"] for m, r in rows.items()}
 
     def against(reference):
