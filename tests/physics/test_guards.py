@@ -243,6 +243,35 @@ BAD = {
         "metrics: {lowpass: [20.0, 80.0, 200.0]}",
         "config key 'modal.f_max': 150 Hz is below the 200 Hz low-pass cut-off",
     ),
+    "a sweep of a key the config does not have": (
+        "sweeps: {z: {models: [A], speeds_kmh: [100.0], parameter: {key: bridge.damping.zetaa, "
+        "values: [0.03]}}}",
+        "config key 'sweeps.z.parameter.key': 'bridge.damping.zetaa' is not a parameter of the "
+        "config",
+    ),
+    "a sweep of a section's key the variants cannot set": (
+        "sweeps: {z: {models: [A], speeds_kmh: [100.0], parameter: {key: simulation.dt, "
+        "values: [1.0e-4]}}}",
+        "config key 'sweeps.z.parameter.key': 'simulation.dt' does not match",
+    ),
+    "a swept value out of its key's range": (
+        "sweeps: {z: {models: [A], speeds_kmh: [100.0], parameter: {key: bridge.damping.zeta, "
+        "values: [0.03, -0.01]}}}",
+        "config key 'sweeps.z.parameter.values': -0.01 as bridge.damping.zeta: -0.01 is less "
+        "than the minimum of 0",
+    ),
+    "a sweep of an unknown vehicle": (
+        "sweeps: {z: {models: [A], speeds_kmh: [100.0], vehicles: [changsha, maglev9]}}",
+        "config key 'sweeps.z.vehicles': 'maglev9' is not an entry of vehicles",
+    ),
+    "a sweep of an unknown model": (
+        "sweeps: {z: {models: [C], speeds_kmh: [100.0]}}",
+        "config key 'sweeps.z.models': 'C' is not a model or variant",
+    ),
+    "a sweep named as a study": (
+        "sweeps: {viaduct: {models: [A], speeds_kmh: [100.0]}}",
+        "config key 'sweeps.viaduct': a study of that name exists",
+    ),
     "a band whose keys are another result's": (
         "metrics: {acc_bands: {peak: [2.0, 20.0]}}",
         "config key 'metrics.acc_bands.peak': the band's result keys ['rail_acc_peak_freq', "

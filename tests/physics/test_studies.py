@@ -150,3 +150,40 @@ def test_structure_ratios_flag_what_exceeds_the_tolerance():
     assert list(r["one"]) == [0.5, 0.5] and list(r["three"]) == [0.375, 0.25]
     with pytest.raises(ValueError, match="models 'three' and 'none' share no speed"):
         structure_ratios(table, "three", "none", {"rail_acc80_max": 0.25})
+
+
+def test_a_sweep_expands_every_axis_and_shares_the_runs_the_config_makes(config):
+    """A sweep of config ``sweeps``: models x parameter values x vehicles x speeds, named
+    after the model (the variant at a value the config does not run), the speed and a vehicle
+    other than the config's; the parameter reaches the variant's sections, a value the config
+    runs is the model itself, and a variant the parameter does not shape shares its basis."""
+    cfg = copy.deepcopy(config)
+    cfg["sweeps"] = {"grid": {"models": ["A", "B"], "speeds_kmh": [60.0, 100.0],
+                              "vehicles": ["changsha", "beijing_s1"],
+                              "parameter": {"key": "bridge.damping.zeta",
+                                            "values": [0.02, 0.035]}}}  # fmt: skip
+    variants, cases = studies.expand(cfg)
+    axes = studies.sweep_table_axes(cfg, "grid")
+    assert len(axes) == 2 * 2 * 2 * 2
+    assert axes["A_100"] == {"model": "A", "speed_kmh": 100.0, "vehicle": "changsha",
+                             "bridge.damping.zeta": 0.02}  # fmt: skip
+    assert axes["B_zeta0.035_60_beijing_s1"] == {"model": "B", "speed_kmh": 60.0,
+                                                 "vehicle": "beijing_s1",
+                                                 "bridge.damping.zeta": 0.035}  # fmt: skip
+    assert cases["B_zeta0.035_60_beijing_s1"] == {"model": "B_zeta0.035", "speed_kmh": 60.0,
+                                                  "vehicle": "beijing_s1"}  # fmt: skip
+    assert cases["A_40"] == {"model": "A", "speed_kmh": 40.0}  # the speed sweep's, unchanged
+    sections = studies.variant_sections(cfg, variants, "A_zeta0.035")
+    assert sections["bridge"]["damping"] == {**config["bridge"]["damping"], "zeta": 0.035}
+    assert "A_zeta0.02" not in variants
+    assert studies.basis_names(cfg, variants)["A_zeta0.035"] == "A"
+    stiff = studies.parameter_variant("A", "track.k_support", 4.5e7)
+    assert stiff == ("A_k_support4.5e07", {"base": "A", "track": {"k_support": 4.5e7}})
+    assert studies.parameter_variant("B", "bridge.damping.zeta", -0.5)[0] == "B_zetam0.5"
+
+
+def test_a_sweep_without_vehicles_or_parameter_is_models_by_speeds(config):
+    """Without the optional axes: the speed sweep's expansion, cases without a vehicle key."""
+    cfg = copy.deepcopy(config) | {"sweeps": {"s": {"models": ["B"], "speeds_kmh": [100.0]}}}
+    assert studies.sweep_table_axes(cfg, "s") == {"B_100": {"model": "B", "speed_kmh": 100.0}}
+    assert studies.expand(cfg)[1]["B_100"] == {"model": "B", "speed_kmh": 100.0}

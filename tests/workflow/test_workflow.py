@@ -127,26 +127,16 @@ def readme_walkthrough() -> list[tuple[str, str]]:
 
 
 def test_readme_study_walkthrough(tmp_path):
-    """README 'Adding a study', block by block: the config file, the new rule file under
-    workflow/rules/, its include line in the Snakefile, and the command as written (on the
-    default config); the table has one row per case, the damping really reaches the runs, and
-    the figure is drawn."""
-    (config_yaml, variants), (_, rules), (_, include), (sh, command) = readme_walkthrough()
-    assert config_yaml == "yaml" and include.strip() == 'include: "workflow/rules/damping.smk"'
-    assert sh == "sh" and command.startswith("snakemake ")
+    """README 'Adding a study', block by block: the config file and the command as written
+    (on the default config, a scratch workdir); the table has one row per swept value with the
+    value as a column, the run the config already makes is shared (``A_100``), the damping
+    really reaches the runs, and the figure is drawn against the swept key."""
+    (config_yaml, sweep), (sh, command) = readme_walkthrough()
+    assert config_yaml == "yaml" and sh == "sh" and command.startswith("snakemake ")
     shutil.copy(ROOT / "Snakefile", tmp_path / "Snakefile")
-    for name in ("paper", "src"):
+    for name in ("paper", "src", "workflow"):
         (tmp_path / name).symlink_to(ROOT / name)
-    (tmp_path / "workflow/rules").mkdir(parents=True)  # a real folder: the new file goes there
-    for entry in (ROOT / "workflow").iterdir():
-        if entry.name != "rules":
-            (tmp_path / "workflow" / entry.name).symlink_to(entry)
-    for rule_file in (ROOT / "workflow/rules").glob("*.smk"):
-        (tmp_path / "workflow/rules" / rule_file.name).symlink_to(rule_file)
-    (tmp_path / "damping.yaml").write_text(variants)
-    (tmp_path / "workflow/rules/damping.smk").write_text(rules)
-    with open(tmp_path / "Snakefile", "a") as snakefile:
-        snakefile.write("\n" + include)
+    (tmp_path / "damping.yaml").write_text(sweep)
     bin_dir = str(Path(sys.executable).parent)
     run = subprocess.run(
         command.strip(), shell=True, cwd=tmp_path, capture_output=True, text=True, timeout=900,
@@ -155,11 +145,18 @@ def test_readme_study_walkthrough(tmp_path):
     assert run.returncode == 0, run.stderr[-3000:]
     import pandas as pd
 
-    table = pd.read_csv(tmp_path / "results/runs/damping/studies/damping.csv").set_index("case")
-    assert list(table.index) == ["A_100", "A_z3_100", "A_z4_100"]
+    from maglev_bridge.report.study_figures import sweep
+
+    out = tmp_path / "results/runs/damping"
+    table = pd.read_csv(out / "studies/damping.csv").set_index("case")
+    assert list(table.index) == ["A_100", "A_zeta0.03_100", "A_zeta0.04_100"]
+    assert list(table["bridge.damping.zeta"]) == [0.02, 0.03, 0.04]
+    assert set(table["model"]) == {"A"}
     acc = table["rail_acc80_max"]
-    assert acc["A_100"] > acc["A_z3_100"] > acc["A_z4_100"]  # more damping, less resonance
-    assert (tmp_path / "results/runs/damping/figures/study_damping.png").stat().st_size > 10_000
+    assert acc["A_100"] > acc["A_zeta0.03_100"] > acc["A_zeta0.04_100"]  # more damping, less
+    assert (out / "figures/study_damping.png").stat().st_size > 10_000
+    assert sweep(table.reset_index(), ["bridge.damping.zeta"])["xlabel"] == "bridge.damping.zeta"
+    assert not (out / "modal/A_zeta0.03.npz").exists()  # damping shapes no mode: A's basis
 
 
 def test_a_third_low_pass_cut_off_runs_to_the_sweep_and_the_readme(smoke_run, tmp_path):

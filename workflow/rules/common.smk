@@ -29,7 +29,7 @@ from maglev_bridge.pipeline.cases import identified_name, modal_sections, struct
 from maglev_bridge.pipeline.cases import basis_names, variant_model
 from maglev_bridge.pipeline.cases import variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
-from maglev_bridge.pipeline.cases import composite_rows
+from maglev_bridge.pipeline.cases import composite_rows, sweep_table_axes
 from maglev_bridge.pipeline.config import validate as validate_config
 from maglev_bridge.pipeline.folders import results_folder
 from maglev_bridge.pipeline.guards import modal_memory_mb, run_size
@@ -225,9 +225,17 @@ def study_models(study):
 
 
 def study_targets():
-    """Table and figure of every study in the config (catalogue.STUDIES)."""
-    return [path for study in config.get("studies", {}) for path in (
-        res(f"studies/{study}.csv"), res(f"figures/{STUDIES[study].stem}.png"))]
+    """Table and figure of every study in the config (catalogue.STUDIES) and of every sweep
+    of its ``sweeps`` (rule sweep)."""
+    stems = {s: STUDIES[s].stem for s in config.get("studies", {})}
+    stems |= {s: f"study_{s}" for s in config.get("sweeps", {})}
+    return [p for s, stem in stems.items()
+            for p in (res(f"studies/{s}.csv"), res(f"figures/{stem}.png"))]  # fmt: skip
+
+
+def sweep_axes(name):
+    """Case -> swept values of the sweep ``name`` of config ``sweeps`` (its table's axes)."""
+    return sweep_table_axes(config, name)
 
 
 def model_sections(wildcards):

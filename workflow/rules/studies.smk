@@ -46,3 +46,31 @@ for _study, _spec in STUDIES.items():
             ENV
         script:
             "../scripts/studies.py"
+
+
+# A study of config alone: each entry of config `sweeps` (models x speeds, and vehicles, a
+# parameter) runs its cases and writes results/studies/<name>.csv and figures/study_<name>.png.
+SWEEPS = list(config.get("sweeps", {}))
+if SWEEPS:
+
+    rule sweep:
+        input:
+            metrics=lambda wc: expand(res("metrics/{case}.json"), case=list(sweep_axes(wc.sweep))),
+            style=STYLE,
+            code=figure_code("sweep", "studies"),
+        output:
+            csv=res("studies/{sweep}.csv"),
+            png=report(res("figures/study_{sweep}.png"), category="Figures",
+                       caption="../report/figure.rst"),
+            pdf=res("figures/study_{sweep}.pdf"),
+            manifest=manifest("sweep", "sweep"),
+        wildcard_constraints:
+            sweep="|".join(re.escape(s) for s in SWEEPS),
+        params:
+            **figure_params("sweep", axes=lambda wc: sweep_axes(wc.sweep)),
+        log:
+            res("logs/studies/sweep_{sweep}.log"),
+        conda:
+            ENV
+        script:
+            "../scripts/studies.py"

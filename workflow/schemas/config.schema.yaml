@@ -23,6 +23,15 @@ $defs:
               stop: {type: number, minimum: 1, maximum: 600}
               step: {type: number, exclusiveMinimum: 0, maximum: 600}
         description: "speeds [km/h]: a list or {start, stop, step}"
+      vehicles: {type: array, items: {type: string}, minItems: 1, uniqueItems: true, description: "entries of vehicles, each run at every model and speed (default: the config's vehicle)"}
+      parameter:
+        type: object
+        additionalProperties: false
+        required: [key, values]
+        description: "a config key swept over values: one model variant per value and model (pipeline.cases.sweep_axes)"
+        properties:
+          key: {type: string, pattern: "^(bridge|track|train|electromagnet|controller)(\\.[A-Za-z0-9_]+)+$", description: "a dotted config key under bridge, track, train, electromagnet or controller"}
+          values: {type: array, minItems: 1, uniqueItems: true, description: "its values (SI), each validated as that key"}
   study_speed_sweep: {$ref: "#/$defs/study_sweep"}
   study_irregularity:
     type: object
@@ -428,6 +437,11 @@ properties:
         electromagnet: {type: object, description: "overrides of the electromagnet section (same keys)"}
         controller: {type: object, description: "overrides of the controller section (same keys)"}
 
+  sweeps:
+    type: object
+    description: "studies of config alone: each sweeps its models x speeds (and vehicles, a parameter) into results/studies/<name>.csv and figures/study_<name>.png (rule sweep; README 'Adding a study')"
+    propertyNames: {pattern: "^[a-z][a-z0-9_]*$"}
+    additionalProperties: {$ref: "#/$defs/study_sweep"}
   studies:
     type: object
     additionalProperties: false

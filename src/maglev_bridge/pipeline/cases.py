@@ -75,12 +75,65 @@ def _name(x: float) -> str:
 
 
 def _sweep(config: dict[str, Any], s: dict[str, Any]) -> tuple[dict, dict]:
-    """Models x speeds: cases ``{model}_{speed_kmh}``."""
-    cases = {}
+    """Models x parameter values x vehicles x speeds (``sweep_axes``): its variants and cases."""
+    axes = sweep_axes(config, s)
+    variants = {row["model"]: v for row in axes.values() if (v := row.pop("variant", None))}
+    case_keys = ("model", "speed_kmh", "vehicle") if "vehicles" in s else ("model", "speed_kmh")
+    return variants, {name: {k: row[k] for k in case_keys} for name, row in axes.items()}
+
+
+def parameter_variant(model: str, key: str, value: Any) -> tuple[str, dict[str, Any]]:
+    """(name, entry) of the variant of ``model`` with the config key ``key`` (dotted, under
+    a section of ``VARIANT_SECTIONS``) set to ``value``: ``{model}_{leaf}{value}``."""
+    section, *path = key.split(".")
+    entry: dict[str, Any] = {"base": model}
+    node = entry.setdefault(section, {})
+    for part in path[:-1]:
+        node = node.setdefault(part, {})
+    node[path[-1]] = value
+    text = _name(value) if isinstance(value, int | float) else str(value)
+    return f"{model}_{path[-1]}{text.replace('+', '').replace('-', 'm')}", entry
+
+
+def config_value(config: dict[str, Any], model: str, key: str) -> Any:
+    """The value of the dotted config ``key`` that ``model`` (a model or a variant of
+    ``config["variants"]``) runs with; None where it has none."""
+    section, *path = key.split(".")
+    node = merge(
+        config.get(section, {}), config.get("variants", {}).get(model, {}).get(section, {})
+    )
+    for part in path:
+        if not isinstance(node, dict) or part not in node:
+            return None
+        node = node[part]
+    return node
+
+
+def sweep_axes(config: dict[str, Any], s: dict[str, Any]) -> dict[str, dict[str, Any]]:
+    """Case -> its case entry and swept values of a ``sweep`` study entry: every model of
+    ``models`` x value of ``parameter`` (``{key, values}``: a model variant per value,
+    ``parameter_variant``, its entry under ``variant``) x vehicle of ``vehicles`` (default:
+    the config's) x speed of ``speeds_kmh``. Named ``{model}_{speed_kmh}``, the variant's name
+    for the model (the model itself at the value it runs with) and ``_{vehicle}`` after it
+    for a vehicle other than the config's, so the paper's runs are shared."""
+    out = {}
+    param = s.get("parameter")
+    values = param["values"] if param else [None]
     for model in s["models"]:
-        for v in speeds(s["speeds_kmh"]):
-            cases[f"{model}_{_name(v)}"] = {"model": model, "speed_kmh": v}
-    return {}, cases
+        for value in values:
+            name, variant = (
+                parameter_variant(model, param["key"], value)
+                if param and value != config_value(config, model, param["key"])
+                else (model, None)
+            )
+            for vehicle in s.get("vehicles", [config["vehicle"]]):
+                for v in speeds(s["speeds_kmh"]):
+                    suffix = "" if vehicle == config["vehicle"] else f"_{vehicle}"
+                    row = {"model": name, "speed_kmh": v, "vehicle": vehicle}
+                    if param:
+                        row |= {"parameter": value, "variant": variant}
+                    out[f"{name}_{_name(v)}{suffix}"] = row
+    return out
 
 
 def _irregularity(config: dict[str, Any], s: dict[str, Any]) -> tuple[dict, dict]:
@@ -129,10 +182,15 @@ def expand(config: dict[str, Any]) -> tuple[dict[str, dict], dict[str, dict]]:
     variants: dict[str, dict] = {m: {"base": m} for m in config["models"]}
     variants |= copy.deepcopy(config.get("variants", {}))  # user-defined model variants
     cases: dict[str, dict] = {}
-    for name, spec in config.get("studies", {}).items():
-        if name not in STUDIES:
+    kinds = [(STUDIES[n].kind if n in STUDIES else None, n, s)
+             for n, s in config.get("studies", {}).items()]  # fmt: skip
+    for kind, name, spec in [
+        *kinds,
+        *(("sweep", n, s) for n, s in config.get("sweeps", {}).items()),
+    ]:
+        if kind is None:
             raise ValueError(f"config key 'studies.{name}': not a study (known: {list(STUDIES)})")
-        own_variants, own_cases = EXPANSIONS[STUDIES[name].kind](config, spec)
+        own_variants, own_cases = EXPANSIONS[kind](config, spec)
         for key, value in own_variants.items():
             variants.setdefault(key, value)
         cases |= own_cases
@@ -339,6 +397,23 @@ def composite_rows(config: dict[str, Any], study: str) -> list[dict]:
         rows.append({"variant": name, COMPOSITE_KEY: k, "physical": bool(lo <= k <= hi),
                      "case": case})  # fmt: skip
     return rows
+
+
+def sweep_table_axes(config: dict[str, Any], name: str) -> dict[str, dict[str, Any]]:
+    """Case -> the swept values of the sweep ``name`` of ``config["sweeps"]`` (its table's
+    axis columns): ``model`` (the study's), ``speed_kmh``, ``vehicle`` where it sweeps
+    vehicles and the parameter's key where it sweeps one."""
+    spec = config["sweeps"][name]
+    out = {}
+    for case, row in sweep_axes(config, spec).items():
+        model = row["variant"]["base"] if row.get("variant") else row["model"]
+        axes = {"model": model, "speed_kmh": row["speed_kmh"]}
+        if "vehicles" in spec:
+            axes["vehicle"] = row["vehicle"]
+        if "parameter" in spec:
+            axes[spec["parameter"]["key"]] = row["parameter"]
+        out[case] = axes
+    return out
 
 
 def study_cases(config: dict[str, Any], study: str) -> list[str]:

@@ -108,11 +108,13 @@ def schema_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) ->
 
 
 def variant_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> list[str]:
-    """Schema violations of every model variant of ``variants`` and every vehicle of
-    ``vehicles`` with sections of its own: each base section merged with the entry's
-    overrides is validated like the base (unknown keys refused), and the message names the
-    key inside the entry (``variants.A_x.bridge.dampng``, ``vehicles.s1.train.l_s``)."""
-    from .cases import VARIANT_SECTIONS, VEHICLE_SECTIONS, merge
+    """Schema violations of every model variant of ``variants``, every vehicle of
+    ``vehicles`` with sections of its own and every value a sweep study sets its
+    ``parameter.key`` to: each base section merged with the entry's overrides is validated
+    like the base (unknown keys refused), and the message names the key inside the entry
+    (``variants.A_x.bridge.dampng``, ``vehicles.s1.train.l_s``,
+    ``studies.s.parameter.values``)."""
+    from .cases import VARIANT_SECTIONS, VEHICLE_SECTIONS, merge, parameter_variant
 
     out = []
     for where, keys in (("variants", VARIANT_SECTIONS), ("vehicles", VEHICLE_SECTIONS)):
@@ -124,6 +126,27 @@ def variant_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) -
                 for e in _errors(trial, schema_path)
                 if e.absolute_path and e.absolute_path[0] in own
             ]
+    studies = [(f"{group}.{n}", s) for group in ("studies", "sweeps")
+               for n, s in config.get(group, {}).items()]  # fmt: skip
+    for name, spec in studies:
+        if not isinstance(spec, dict) or "parameter" not in spec:
+            continue
+        key, where = spec["parameter"]["key"], f"{name}.parameter"
+        section, *path = key.split(".")
+        node = config.get(section, {})
+        for part in path:
+            node = node.get(part) if isinstance(node, dict) else None
+        if node is None or isinstance(node, dict):
+            out.append(f"config key '{where}.key': {key!r} is not a parameter of the config "
+                       f"(a leaf under {', '.join(VARIANT_SECTIONS)})")  # fmt: skip
+            continue
+        for value in spec["parameter"]["values"]:
+            override = parameter_variant("_", key, value)[1][section]
+            trial = config | {section: merge(config[section], override)}
+            out += [f"config key '{where}.values': {value!r} as {key}: "
+                    + _message(e).split(": ", 1)[1]
+                    for e in _errors(trial, schema_path)
+                    if list(e.absolute_path)[: len(path) + 1] == [section, *path]]  # fmt: skip
     return out
 
 
@@ -232,7 +255,19 @@ def _references(
     every case's model must be a model or a study's model variant, its vehicle an entry of
     ``vehicles``."""
     cases = set(expanded)
-    bad_models = [
+    studies = {f"studies.{n}": s for n, s in config.get("studies", {}).items()}
+    studies |= {f"sweeps.{n}": s for n, s in config.get("sweeps", {}).items()}
+    own = [f"config key 'sweeps.{n}': a study of that name exists (catalogue.STUDIES); its "
+           "table would be that study's: name it otherwise"
+           for n in config.get("sweeps", {}) if n in config.get("studies", {})]  # fmt: skip
+    for where, s in studies.items():
+        own += [f"config key '{where}.vehicles': {v!r} is not an entry of vehicles (known: "
+                f"{sorted(config['vehicles'])})" for v in s.get("vehicles", [])
+                if v not in config["vehicles"]]  # fmt: skip
+        own += [f"config key '{where}.models': {m!r} is not a model or variant (known: "
+                f"{sorted(variants)})"
+                for m in s.get("models", []) if m not in variants]  # fmt: skip
+    bad_models = own + [
         f"config key 'cases.{c}.model': {v['model']!r} is not a model variant "
         f"(known: {sorted(variants)})"
         for c, v in expanded.items()

@@ -190,6 +190,21 @@ def collect_metrics(metric_jsons: list[str | Path], csv: str | Path) -> None:
     io.save_table(csv, pd.DataFrame(rows))
 
 
+def sweep_axes_stage(
+    metric_jsons: list[str | Path], axes: dict[str, dict[str, Any]], csv: str | Path
+) -> dict[str, Any]:
+    """Table of a sweep of config ``sweeps`` (``cases.sweep_table_axes``): per case its swept
+    values (model, speed, vehicle, parameter) then the study columns; the figure's params."""
+    rows = studies.metric_rows([io.load_json(p) for p in metric_jsons])
+    table = pd.DataFrame([axes[r["case"]] | r | axes[r["case"]] for r in rows])
+    first = ["case", *next(iter(axes.values()))]
+    table = table[first + [c for c in table.columns if c not in first]]
+    io.save_table(csv, table)
+    swept = [c for c in first if c not in ("case", "model", "speed_kmh")]
+    log.info("sweep: %d runs over %s", len(table), ", ".join(["model", "speed_kmh", *swept]))
+    return {"swept": swept}
+
+
 def study_stage(
     kind: str, inputs: dict[str, Any], params: dict[str, Any], csv: str | Path
 ) -> dict[str, Any]:

@@ -82,6 +82,15 @@ FIGURES: dict[str, FigureSpec] = {
         "fig12_force_spectra_identified", "run_figures.force_spectra", group="identified"
     ),
     "uq_forest": FigureSpec("uq_forest", "study_figures.uq_forest", "plotting.forest", "uq"),
+    # a sweep of config `sweeps` (rule sweep): its responses against its swept value
+    "sweep": FigureSpec(
+        "",
+        "study_figures.sweep",
+        group="any",
+        caption="A sweep of config "
+        "sweeps: its responses against the swept value (the parameter, else the "
+        "speed), one line per model and vehicle.",
+    ),
     # any study table as bars per case: a rule sets params figure="case_chart", columns, scales
     "case_chart": FigureSpec("", "study_figures.case_chart", "plotting.case_bars", "any"),
 }

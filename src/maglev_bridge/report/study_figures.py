@@ -73,6 +73,42 @@ def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, 
             "footnote": "Dashed, predicted resonance speeds: " + key}  # fmt: skip
 
 
+def sweep(csv: pd.DataFrame, swept: list[str]) -> dict[str, Any]:
+    """A sweep of config ``sweeps``: deflection, the accelerations at each cut-off, force and
+    gap fluctuation against the swept parameter (its column, ``swept`` beyond the vehicle),
+    else against the speed; one line per model, vehicle and (against the parameter) speed."""
+    param = [c for c in swept if c != "vehicle"]
+    x = param[0] if param else "speed_kmh"
+    keys = [c for c in ("model", "vehicle", "speed_kmh", *param) if c in csv.columns and c != x]
+    words = {"speed_kmh": lambda v: f"{v:g} km/h", "model": lambda v: f"model {v}"}
+
+    def lines(column, what):
+        out = []
+        for values, t in csv.groupby(keys, sort=False):
+            if t[column].notna().any():
+                t = t.sort_values(x)
+                label = ", ".join(
+                    [what, *(words.get(k, str)(v) for k, v in zip(keys, values, strict=True))]
+                )
+                out.append((t[x].to_numpy(float), qty.shown(column)[0] * t[column].to_numpy(),
+                            label))  # fmt: skip
+        return out
+
+    rows = [
+        {"lines": lines("bridge_defl_max", "bridge"),
+         "ylabel": qty.axis_label("bridge_defl_max", "max defl."), "title": "bridge deflection"},
+        *_acc_panels(csv, lines),
+        {"lines": lines("force_std", "force"), "ylabel": qty.axis_label("force_std", "std"),
+         "title": "suspension-force fluctuation (leading point)"},
+        {"lines": lines("gap_std", "gap"), "ylabel": qty.axis_label("gap_std", "std"),
+         "title": "gap fluctuation (leading point)"},
+    ]  # fmt: skip
+    for r in rows:
+        r["legend_outside"] = True
+    xlabel = qty.axis_label("speed_kmh") if x == "speed_kmh" else x
+    return {"rows": rows, "xlabel": xlabel, "height": 1.75, "width": 8.0}
+
+
 def structures_vs_speed(csv: pd.DataFrame) -> dict[str, Any]:
     """Study ``viaduct``: each structure's responses at its output point against speed; one
     colour and marker per model (hollow, of two sizes: coinciding runs stay visible), solid the
