@@ -98,6 +98,7 @@ vehicles:                       # what crosses the structures: a type (maglev_br
       n_vehicles: 6             # -; published: "has six cars" (China Daily, 15 June 2017, Beijing Line S1)
       module_pitch: 3.0         # m; inferred: "each car is 15 meters long" (beijingholiday.com, Beijing Line S1) / 5 modules, contiguous as changsha's
       l_s: 0.75                 # m; inferred: four contiguous magnets fill the 3.0 m pitch, as changsha's (derivations §10)
+  changsha_passive: {type: ems_modules, levitation: passive}   # derived: changsha with each force point's gap control replaced by its passive linearisation at rest (same masses and air springs; study `vehicles`)
   yang_yau: {type: sprung_mass, mass: 5750.0, stiffness: 1.595e+6, damping: 0.0}   # published: the sprung mass of Yang & Yau (1997), J. Struct. Eng. (tests/contracts/yang_yau_1997.yaml)
   two_forces: {type: moving_force, force: 1.0e+5, count: 2, spacing: 4.0}   # assumed: two constant 100 kN forces 4 m apart, the closed-form limit of any vehicle (Fryba 1972)
 
@@ -179,6 +180,12 @@ studies:                        # each study: one entry here + one rule (README 
   viaduct:                      # structures against speed: the viaduct's middle span against single spans
     models: [girder25, girder25_cont, viaduct, girder30]   # assumed: the viaduct's girder alone (free, continuous rail), the viaduct, a longer span
     speeds_kmh: {start: 80.0, stop: 120.0, step: 20.0}   # km/h; assumed: around the paper's 100 km/h
+
+sweeps:                         # studies of config alone (README "Adding a study"): a table and a figure each
+  vehicles:                     # the paper's train against Beijing S1's and against its own passive idealisation
+    models: [A, B]              # assumed: both models
+    speeds_kmh: {start: 60.0, stop: 160.0, step: 20.0}   # km/h; assumed: the LMS operating range
+    vehicles: [changsha, beijing_s1, changsha_passive]   # assumed: the shipped EMS trains and the passive one
 
 variants:                       # named model variants: a base model plus overrides (README "Adding a study")
   A_cont: {base: A, track: {rail_ends: continuous}}   # assumed: the F-rail runs on over rigid approach beds (Fig. 11 for both rail ends)

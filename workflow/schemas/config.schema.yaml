@@ -206,6 +206,7 @@ properties:
             additionalProperties: false
             properties:
               type: {}
+              levitation: {enum: [active, passive], description: "active: the gap control of eqs. (3)-(5) (default); passive: each force point's closed loop replaced by its linearisation at rest, a spring (2 F0 / c0)(kp c0 / i0 - 1) and a dashpot 2 F0 kv / i0 (vehicle.registry.passive_levitation)"}
               train: {type: object, description: "overrides of the train section (same keys)"}
               electromagnet: {type: object, description: "overrides of the electromagnet section (same keys)"}
               controller: {type: object, description: "overrides of the controller section (same keys)"}

@@ -6,7 +6,9 @@ entry's ``type`` under ``vehicle`` and, by type,
 * ``ems_modules``: levitation modules on air springs with gap-controlled electromagnets
   (``train.build_train``, ``control.build_controller``) from the sections ``train``,
   ``electromagnet`` and ``controller`` (``SECTIONS``: the config's, the entry's overrides
-  merged by ``pipeline.cases.vehicle_sections``);
+  merged by ``pipeline.cases.vehicle_sections``); with ``levitation: passive`` the same train
+  with each force point's closed loop replaced by its linearisation at rest, a passive
+  spring-dashpot (``passive_levitation``);
 * ``sprung_mass``: a passive rigid body on spring-dampers whose lower ends ride on the
   structure (Yang & Yau 1997): one contact, or two at +-axle_spacing / 2 with a pitch
   inertia (``sprung_mass``, ``contact.SpringContact``); its parameters are the entry's own;
@@ -28,6 +30,7 @@ from .control import Controller, build_controller
 from .train import G_ACC, Train, build_train
 
 EMS, SPRUNG, FORCE = "ems_modules", "sprung_mass", "moving_force"
+ACTIVE, PASSIVE = "active", "passive"  # an ems_modules entry's levitation
 SECTIONS = {EMS: ("train", "electromagnet", "controller"), SPRUNG: (), FORCE: ()}  # sections read
 CARRIER_HZ = 1.0  # the moving forces' carrier body (``moving_force``) [Hz]
 TYPES = tuple(SECTIONS)
@@ -59,6 +62,16 @@ def sprung_mass(vehicle: dict[str, Any], g: float = G_ACC) -> tuple[Train, Sprin
     return train, law
 
 
+def passive_levitation(controller: Controller) -> SpringContact:
+    """The passive idealisation of a force point's gap control: the linearised force of eqs.
+    (3) and (6) at rest, df = g_c dc + g_v v_hat (``Controller.force_gains``), with the
+    observer's velocity taken as the gap's rate (exact below its bandwidth) and the small
+    acceleration and integral feedback dropped: a spring g_c = (2 F0 / c0)(kp c0 / i0 - 1)
+    and a dashpot g_v = 2 F0 kv / i0 carrying the static force F0."""
+    gains = controller.force_gains()
+    return SpringContact(gains["gap"], gains["v_hat"], controller.f0)
+
+
 def moving_force(entry: dict[str, Any]) -> tuple[Train, ConstantForce]:
     """``count`` (default 1) downward forces ``force`` [N], the first at the vehicle's nose,
     each ``spacing`` [m] behind the one before. The kernel moves points with a body: here a
@@ -86,8 +99,8 @@ def build(sections: dict[str, Any]) -> tuple[Train, Controller | SpringContact |
     if kind == FORCE:
         return moving_force(sections["vehicle"])
     train = build_train(sections["train"])
-    return train, build_controller(sections["electromagnet"], sections["controller"],
-                                   train.static_force)  # fmt: skip
+    ctrl = build_controller(sections["electromagnet"], sections["controller"], train.static_force)
+    return train, ctrl if is_magnet(sections) else passive_levitation(ctrl)
 
 
 def load_model(sections: dict[str, Any]) -> str:
@@ -96,5 +109,7 @@ def load_model(sections: dict[str, Any]) -> str:
 
 
 def is_magnet(sections: dict[str, Any]) -> bool:
-    """The vehicle levitates on gap-controlled magnets (it has a controller and observer)."""
-    return sections["vehicle"]["type"] == EMS
+    """The vehicle levitates on gap-controlled magnets (it has a controller and observer):
+    an ``ems_modules`` entry whose levitation is not the passive idealisation."""
+    vehicle = sections["vehicle"]
+    return vehicle["type"] == EMS and vehicle.get("levitation", ACTIVE) == ACTIVE
