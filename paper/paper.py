@@ -80,7 +80,8 @@ def figure(stem, extra=""):
     """A figure and its numbered registry caption (``extra``: words from this run's numbers),
     one block that a page break does not split."""
     data = base64.b64encode((RES / "figures" / f"{stem}.png").read_bytes()).decode()
-    caption = numbered("Fig.", CAPTIONS[stem] + (" " + extra if extra else ""))
+    caption = numbered("Fig.", CAPTIONS.get(stem, FIGURES["sweep"].caption)
+                       + (" " + extra if extra else ""))
     display(HTML(f'<figure class="paper-figure"><img src="data:image/png;base64,{data}" '
                  f'alt="{stem}"><figcaption>{inline(caption)}</figcaption></figure>'))
 
@@ -475,19 +476,20 @@ if have("studies/track_parameters.csv"):
         f"variants (default {base['rail_acc80_max']:.2f})."))
     figure("study_track_parameters", f"Left at {cfg['track']['support_spacing']:g} m spacing, "
            f"right at {cfg['track']['k_support'] / 1e6:g} MN/m.")
-if have("studies/viaduct.csv"):
-    from maglev_bridge.analysis.studies import structure_ratios
+from maglev_bridge.analysis.studies import structure_ratios
 
+# the study rows held to the tolerance of the paper's row of the same quantity
+rows = {"bridge_defl_max": "bridge_defl_A", "bridge_acc20_max": "bridge_acc20_A",
+        "bridge_acc80_max": "bridge_acc80_A", "rail_acc20_max": "rail_acc20_A",
+        "rail_acc80_max": "rail_acc80_A"}
+words = {m: qty.describe(m).label for m in [*rows, "force_std", "gap_std"]}
+tolerances = {m: REPORTED[r]["tolerance"]["rel"] for m, r in rows.items()}
+if have("studies/viaduct.csv"):
     vt = pd.read_csv(studies_dir / "viaduct.csv", keep_default_na=False)
     spans = vt.drop_duplicates("model").set_index("model")
     multi = spans[spans["n_spans"] > 1]
     alone = spans[(spans["n_spans"] == 1) & spans["span_m"].isin(multi["span_m"])]
     free, cont = (alone[alone["rail_ends"] == e].index for e in ("free", "continuous"))
-    rows = {"bridge_defl_max": "bridge_defl_A", "bridge_acc20_max": "bridge_acc20_A",
-            "bridge_acc80_max": "bridge_acc80_A", "rail_acc20_max": "rail_acc20_A",
-            "rail_acc80_max": "rail_acc80_A"}
-    words = {m: qty.describe(m).label for m in rows}
-    tolerances = {m: REPORTED[r]["tolerance"]["rel"] for m, r in rows.items()}
 
     def against(reference):
         """(ratio ranges, metrics beyond the paper row's tolerance) of the viaduct over one."""
@@ -529,6 +531,64 @@ if have("studies/viaduct.csv"):
             f"`{m}`: {int(r['n_spans'])} x {r['span_m']:g} m"
             + (f", {r['rail_ends']} rail" if r["rail_ends"] else "") for m, r in spans.iterrows())
             + ".")
+
+
+def vehicle_ratios(table, other, reference):
+    """``structure_ratios`` of vehicle ``other`` over ``reference`` on each model of a sweep
+    table (column ``on``): the paper rows' metrics with their tolerance, force and gap std
+    without one (never flagged)."""
+    out = []
+    for model, g in table.groupby("model", sort=False):
+        g = g.drop(columns="model").rename(columns={"vehicle": "model"})
+        held = structure_ratios(g, other, reference, tolerances)
+        free = structure_ratios(g, other, reference, dict.fromkeys(("force_std", "gap_std"), float("inf")))
+        out.append(pd.concat([held, free]).assign(on=model))
+    return pd.concat(out)
+
+
+def ratio_words(r):
+    """'label x0.98-1.02 (A), ...' per metric of ``vehicle_ratios`` over the models."""
+    return "; ".join(
+        f"{words[m]} " + ", ".join(f"x{g['ratio'].min():.2f}-{g['ratio'].max():.2f} ({on})"
+                                   for on, g in gm.groupby("on", sort=False) if g["ratio"].notna().any())
+        for m, gm in r.groupby("metric", sort=False))
+
+
+for name, spec in cfg.get("sweeps", {}).items():  # the config's sweeps
+    if not have(f"studies/{name}.csv"):
+        continue
+    sw = pd.read_csv(studies_dir / f"{name}.csv")
+    if name != "vehicles" or "vehicle" not in sw.columns:
+        table(sw, f"Sweep `{name}` (`studies/{name}.csv`).")
+        figure(f"study_{name}")
+        continue
+    reference = cfg["vehicle"]
+    passive = [v for v in spec["vehicles"] if cfg["vehicles"][v].get("levitation") == "passive"]
+    others = [v for v in spec["vehicles"] if v not in (reference, *passive)]
+    v0, v1 = sw["speed_kmh"].min(), sw["speed_kmh"].max()
+    text = [f"**Vehicles** (`studies/{name}.csv`, {v0:.0f}-{v1:.0f} km/h, models "
+            + ", ".join(dict.fromkeys(sw["model"])) + f"), each over the paper's train "
+            f"`{reference}`, as ratios over the speeds."]
+    for v in others:
+        text.append(f"`{v}`: {ratio_words(vehicle_ratios(sw, v, reference))}.")
+    for v in passive:
+        r = vehicle_ratios(sw, reference, v)
+        beyond = r[r["beyond"]]
+        text.append(
+            f"The active gap control over its passive idealisation `{v}` (each force point "
+            "the closed loop's linearised spring and dashpot, same masses and air springs): "
+            f"{ratio_words(r)}. "
+            + ("Beyond the tolerance of the paper's row of that quantity, so the control "
+               "itself changes it: " + "; ".join(
+                   f"{words[m]} on {on} ({100 * g['tolerance'].iloc[0]:.0f} %): up to "
+                   f"x{g.loc[(g['ratio'] - 1).abs().idxmax(), 'ratio']:.2f} at "
+                   f"{g.loc[(g['ratio'] - 1).abs().idxmax(), 'speed_kmh']:.0f} km/h"
+                   for (m, on), g in beyond.groupby(["metric", "on"], sort=False)) + "."
+               if len(beyond) else "Every ratio lies within the tolerance of the paper's row "
+               "of that quantity: a passive suspension of the same stiffness gives the same "
+               "numbers."))
+    display(Markdown(" ".join(text)))
+    figure(f"study_{name}", "Vehicles: " + ", ".join(f"`{v}`" for v in spec["vehicles"]) + ".")
 
 # any other study of the catalogue the config runs: its table and its figure, captioned there
 from maglev_bridge.catalogue import STUDIES

@@ -162,6 +162,7 @@ STUDY_COLUMNS = (
 
 OTHER: dict[str, Quantity] = {
     "speed_kmh": Q("km/h", "train speed", "speed", sign=""),
+    "vehicle": Q("-", "vehicle entry (config vehicles) of a sweep's run"),
     "seed": Q("-", "random-profile seed (empty: smooth guideway)"),
     "irregularity_seed": Q(
         "-", "random-profile seed of a convergence trial (empty: smooth guideway)"

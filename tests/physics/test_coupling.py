@@ -518,3 +518,39 @@ def test_the_kernel_reads_the_module_layout_from_the_train_matrices(config, base
     static = uniform_load_deflection(config, "B", 4 * train.static_force / train.module_pitch)
     assert peaks[0] == pytest.approx(static["girder"], rel=3e-3)
     assert peaks[1] == pytest.approx(peaks[0], rel=1e-4)
+
+
+def test_the_passive_levitation_is_the_closed_loop_linearised(config):
+    """``levitation: passive`` (entry ``changsha_passive``): each force point a spring and a
+    dashpot equal to the controller's linearised force gains at rest, carrying the same
+    static force, no observer. On a rigid guideway its poles are the active train's where the
+    observer does not act: the body bounce to 1e-3 (measured 1.5e-4), the two frame modes to
+    5 % (measured 3.5 and 4.0 %: the observer's lag at 10 Hz and the dropped acceleration
+    feedback stiffen the active loop's damping), and the observer's 50 Hz poles are gone."""
+    from dataclasses import replace
+
+    from maglev_bridge.interaction.stability import state_matrix
+    from maglev_bridge.pipeline.cases import vehicle_sections
+    from maglev_bridge.vehicle import registry
+    from maglev_bridge.vehicle.contact import SpringContact
+
+    def modes(name):
+        sections = vehicle_sections(config, name)
+        train, law = registry.build(sections)
+        one = replace(train, module_offsets=train.module_offsets[:1])
+        lam = np.linalg.eigvals(state_matrix(one, law))
+        return sections, law, np.sort(np.abs(lam[lam.imag > 0]) / (2 * np.pi))
+
+    active_sections, ctrl, active = modes("changsha")
+    passive_sections, law, passive = modes("changsha_passive")
+    assert registry.is_magnet(active_sections) and not registry.is_magnet(passive_sections)
+    gains = ctrl.force_gains()
+    assert isinstance(law, SpringContact)
+    assert (law.k, law.c, law.f0) == (gains["gap"], gains["v_hat"], ctrl.f0)
+    assert law.k == pytest.approx(2 * ctrl.f0 / ctrl.c0 * (ctrl.kp * ctrl.c0 / ctrl.i0 - 1))
+    assert len(passive) == 3 and len(active) == 3 + 4  # + the observers' poles
+    assert passive[0] == pytest.approx(active[0], rel=1e-3)
+    assert np.all(np.abs(passive[1:3] / active[1:3] - 1) < 0.05)
+    assert np.all(
+        np.abs(active[3:] / (config["controller"]["observer"]["omega"] / (2 * np.pi)) - 1) < 1e-6
+    )

@@ -187,3 +187,14 @@ def test_a_sweep_without_vehicles_or_parameter_is_models_by_speeds(config):
     cfg = copy.deepcopy(config) | {"sweeps": {"s": {"models": ["B"], "speeds_kmh": [100.0]}}}
     assert studies.sweep_table_axes(cfg, "s") == {"B_100": {"model": "B", "speed_kmh": 100.0}}
     assert studies.expand(cfg)[1]["B_100"] == {"model": "B", "speed_kmh": 100.0}
+
+
+def test_a_study_runs_only_its_own_cases_beside_a_sweep(config):
+    """A sweep's cases join the case table, never another study's table (the viaduct study
+    read the vehicles sweep's A and B runs and failed on them)."""
+    cfg = copy.deepcopy(config)
+    alone = studies.study_cases(cfg, "viaduct")
+    cfg["sweeps"] = {"s": {"models": ["A"], "speeds_kmh": [100.0], "vehicles": ["beijing_s1"]}}
+    assert studies.study_cases(cfg, "viaduct") == alone
+    assert "A_100_beijing_s1" in studies.expand(cfg)[1]
+    assert not any(c.startswith("A_") for c in alone)

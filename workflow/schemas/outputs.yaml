@@ -24,6 +24,7 @@ files:
     bridge_acc_local_amp, rail_acc80_max, force_local_amp]
   results/studies/viaduct.csv: [case, model, speed_kmh, n_spans, span_m, rail_ends, study columns,
     static_defl, daf]
+  results/studies/vehicles.csv: [case, model, speed_kmh, vehicle, study columns]
   results/studies/convergence.csv: [set, model, study, dt, f_max, truncation, shape_step,
     irregularity_seed, grid_step, n_modes, pseudo_modes, bridge_acc80_max, rail_acc80_max, bridge_defl_max,
     force_std, force_low_amp, force_local_amp]

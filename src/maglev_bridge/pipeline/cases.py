@@ -417,7 +417,8 @@ def sweep_table_axes(config: dict[str, Any], name: str) -> dict[str, dict[str, A
 
 
 def study_cases(config: dict[str, Any], study: str) -> list[str]:
-    """The cases one study runs, in a stable order."""
-    only = {k: v for k, v in config.items() if k != "identification"}
+    """The cases one study of ``studies`` runs, in a stable order (no sweep's, no config
+    case's, no identified one)."""
+    only = {k: v for k, v in config.items() if k not in ("identification", "sweeps")}
     _, cases = expand(only | {"studies": {study: config["studies"][study]}, "cases": {}})
     return list(cases)

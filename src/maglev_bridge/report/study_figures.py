@@ -81,17 +81,27 @@ def sweep(csv: pd.DataFrame, swept: list[str]) -> dict[str, Any]:
     x = param[0] if param else "speed_kmh"
     keys = [c for c in ("model", "vehicle", "speed_kmh", *param) if c in csv.columns and c != x]
     words = {"speed_kmh": lambda v: f"{v:g} km/h", "model": lambda v: f"model {v}"}
+    models = list(dict.fromkeys(csv["model"]))
+    others = [k for k in keys if k != "model"]
+    colours = {v: f"C{n}" for n, v in enumerate(dict.fromkeys(map(tuple, csv[others].values)))}
 
     def lines(column, what):
+        """One line per series; colour: the series beyond the model, line style: the model,
+        hollow markers: the F-rail."""
         out = []
         for values, t in csv.groupby(keys, sort=False):
             if t[column].notna().any():
-                t = t.sort_values(x)
-                label = ", ".join(
-                    [what, *(words.get(k, str)(v) for k, v in zip(keys, values, strict=True))]
-                )
+                t, row = t.sort_values(x), dict(zip(keys, values, strict=True))
+                label = ", ".join([what, *(words.get(k, str)(row[k]) for k in keys)])
+                style = {
+                    "color": colours[tuple(row[k] for k in others)],
+                    "ls": ("-", "--", ":", "-.")[models.index(row["model"]) % 4],
+                    "marker": "o" if what == "F-rail" else ".",
+                    "ms": 4,
+                    "mfc": "none",
+                }
                 out.append((t[x].to_numpy(float), qty.shown(column)[0] * t[column].to_numpy(),
-                            label))  # fmt: skip
+                            label, style))  # fmt: skip
         return out
 
     rows = [
