@@ -137,7 +137,8 @@ def test_list_names_every_case_vehicle_study_and_figure(config):
     assert done.returncode == 0, done.stderr[-2000:]
     _, cases = expand(config)
     words = set(done.stdout.split())
-    missing = [c for c in [*cases, *config["vehicles"], *config["studies"], *FIGURES]
+    missing = [c for c in [*cases, *config["vehicles"], *config["studies"], *config["sweeps"],
+                           *FIGURES]
                if c not in words]  # fmt: skip
     assert missing == []
 

@@ -173,6 +173,9 @@ def cmd_list(args: argparse.Namespace) -> int:
     print("studies:")
     for name in config.get("studies", {}):
         print(f"  {name:<22} kind {STUDIES[name].kind:<16} results/studies/{name}.csv")
+    for name, spec in config.get("sweeps", {}).items():
+        axes = ", ".join(["models", "speeds", *(a for a in ("vehicles", "parameter") if a in spec)])
+        print(f"  {name:<22} sweep of {axes:<11} results/studies/{name}.csv")
     print("figures:")
     for name, f in FIGURES.items():
         print(f"  {name:<22} results/figures/{f.stem}.png  ({f.group})")
