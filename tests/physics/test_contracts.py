@@ -330,3 +330,105 @@ def test_vehicle_layouts_at_their_edges(config):
     car = {"type": "sprung_mass", "mass": 5750.0, "stiffness": 1.0e6, "damping": 0.0,
            "axle_spacing": step, "pitch_inertia": 1000.0}  # fmt: skip
     cfg.validate(config | {"vehicles": config["vehicles"] | {"car": car}})
+
+
+def direct_fe_sprung_mass(mesh, damping, vehicle, x_of_t, dt, n_steps, line="rail_0"):
+    """An independent reference: a single-contact sprung mass (``vehicle``: mass m, spring k,
+    no dashpot) riding the node line ``line`` of the full FE mesh (every free DOF, no modal
+    truncation), Rayleigh damping C = a M + b K at ``damping``'s ratio and anchors (eq. 8a),
+    both integrated by Newmark's average acceleration and the contact force iterated to
+    convergence each step. The contact sees the line's cubic Hermite deflection and loads it
+    with the consistent nodal forces; off the line it rides rigid ground. The mass starts at
+    rest in static equilibrium, the structure undeflected. Returns (mid-span girder deflection
+    downward [m], the mass's acceleration upward [m/s^2], contact force [N]) per step."""
+    import scipy.sparse.linalg as sla
+
+    from maglev_bridge.structure.assembly import assemble, free_dofs, reduce
+    from maglev_bridge.structure.elements import UZ
+
+    K, M = assemble(mesh)
+    free = free_dofs(mesh)
+    K, M = reduce(K, free).tocsc(), reduce(M, free).tocsc()
+    wi, wk = 2 * np.pi * np.asarray(damping["f_pair"], float)
+    a_m, b_k = 2 * damping["zeta"] * wi * wk / (wi + wk), 2 * damping["zeta"] / (wi + wk)
+    C = (a_m * M + b_k * K).tocsc()
+    solve = sla.splu((K + 2 / dt * C + 4 / dt**2 * M).tocsc()).solve
+    where = np.full(mesh.n_dof, -1)
+    where[free] = np.arange(len(free))
+    nodes = mesh.node_sets[line]
+    xn = mesh.nodes[nodes, 0]
+    girder = mesh.node_sets["girder_0"]
+    mid = where[6 * girder[np.argmin(np.abs(mesh.nodes[girder, 0] - 12.5))] + UZ]
+
+    def hermite(x):
+        """(free-DOF indices, weights) of the upward deflection at x (the load's transpose)."""
+        if not xn[0] <= x <= xn[-1]:
+            return np.zeros(0, int), np.zeros(0)
+        e = min(np.searchsorted(xn, x, side="right") - 1, len(xn) - 2)
+        h = xn[e + 1] - xn[e]
+        s = (x - xn[e]) / h
+        dofs = where[
+            [6 * nodes[e] + UZ, 6 * nodes[e + 1] + UZ, 6 * nodes[e] + 4, 6 * nodes[e + 1] + 4]
+        ]
+        w = np.array([1 - 3 * s**2 + 2 * s**3, 3 * s**2 - 2 * s**3,
+                      -h * (s - 2 * s**2 + s**3), -h * (s**3 - s**2)])  # fmt: skip
+        keep = dofs >= 0
+        return dofs[keep], w[keep]
+
+    m, k = vehicle["mass"], vehicle["stiffness"]
+    f0 = m * G_ACC
+    u, v, a = (np.zeros(len(free)) for _ in range(3))
+    z = zd = zdd = 0.0
+    f = f0
+    out = np.zeros((3, n_steps))
+    for n in range(n_steps):
+        dofs, w = hermite(x_of_t((n + 1) * dt))
+        rhs_hist = M @ (4 / dt**2 * u + 4 / dt * v + a) + C @ (2 / dt * u + v)
+        z_pred = z + dt * zd + dt**2 / 4 * zdd
+        for _ in range(50):
+            F = np.zeros(len(free))
+            F[dofs] -= f * w  # downward on the structure (uz up)
+            u1 = solve(F + rhs_hist)
+            w_up = float(w @ u1[dofs]) if len(dofs) else 0.0
+            zdd1 = k / m * (w_up - z_pred) / (1 + k * dt**2 / (4 * m))
+            z1 = z_pred + dt**2 / 4 * zdd1
+            f_new = f0 + k * (w_up - z1)
+            if abs(f_new - f) < 1e-10 * f0:
+                f = f_new
+                break
+            f = f_new
+        a1 = 4 / dt**2 * (u1 - u) - 4 / dt * v - a
+        v, u, a = v + dt / 2 * (a + a1), u1, a1
+        zd, z, zdd = zd + dt / 2 * (zdd + zdd1), z1, zdd1
+        out[:, n] = -u[mid], zdd, f
+    return out
+
+
+def test_a_sprung_mass_on_model_a_is_the_direct_fe_integration(config, bases):
+    """The config's ``yang_yau`` sprung mass at 100 km/h over model A with the config's
+    damping, run by the pipeline's path (the 150 Hz basis with the configured pseudo-modes,
+    the shape table, the kernel's iterated Newmark), against ``direct_fe_sprung_mass`` on
+    every free DOF of the same mesh at the same dt: the peak mid-span girder deflection, the
+    mass's peak acceleration and the contact-force range on the structure. Measured -1.1e-3,
+    -3.0e-4 and -2.8e-4 (the modes above the basis); asserted at 3e-3 (the issue's target:
+    1 %)."""
+    from maglev_bridge.interaction.runner import run_case
+    from maglev_bridge.pipeline.cases import case_sections, expand
+    from maglev_bridge.structure.bridge import build_mesh
+
+    vehicle = config["vehicles"]["yang_yau"]
+    case = {"model": "A", "speed_kmh": 100.0, "vehicle": "yang_yau"}
+    variants, _ = expand(config | {"studies": {}, "sweeps": {}, "cases": {"A_yy": case}})
+    sections = case_sections(config, variants, case)
+    sections["simulation"] = sections["simulation"] | {"free_vibration": 0.2, "output_stride": 1}
+    h, _ = run_case(bases["A"], case, sections, "A_yy")
+    dt, v = float(h.t[1] - h.t[0]), 100.0 / 3.6
+    x0 = float(h.x_nose[0])
+    ref = direct_fe_sprung_mass(build_mesh(config, "A"), config["bridge"]["damping"], vehicle,
+                                lambda t: x0 + v * t, dt, len(h.t) - 1)  # fmt: skip
+    on = (h.x_nose[1:] >= 0.6) & (h.x_nose[1:] <= 24.6)
+    ours = {"defl": h.bridge_disp[1:].max(), "acc": np.abs(h.body_acc[0, 1:][on]).max(),
+            "force": np.ptp(h.force[0, 1:][on])}  # fmt: skip
+    fe = {"defl": ref[0].max(), "acc": np.abs(ref[1][on]).max(), "force": np.ptp(ref[2][on])}
+    for key in ours:
+        assert ours[key] == pytest.approx(fe[key], rel=3e-3), key
