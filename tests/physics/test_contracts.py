@@ -432,3 +432,59 @@ def test_a_sprung_mass_on_model_a_is_the_direct_fe_integration(config, bases):
     fe = {"defl": ref[0].max(), "acc": np.abs(ref[1][on]).max(), "force": np.ptp(ref[2][on])}
     for key in ours:
         assert ours[key] == pytest.approx(fe[key], rel=3e-3), key
+
+
+def test_an_unsprung_mass_gives_the_two_degree_of_freedom_frequencies(config):
+    """A sprung mass m_s on its suspension k_s over an unsprung mass m_u on a contact spring
+    k_c, on a rigid guideway: the coupled system's undamped frequencies are the roots of
+    m_s m_u w^4 - (m_s (k_s + k_c) + m_u k_s) w^2 + k_s k_c = 0 (to round-off), the recorded
+    DOFs are the body's and the first unsprung mass's, and each contact carries the whole
+    weight of its share."""
+    from maglev_bridge.interaction.stability import state_matrix
+    from maglev_bridge.vehicle.registry import sprung_mass
+
+    ms, ks, mu, kc = 5750.0, 1.595e6, 600.0, 2.0e8
+    train, law = sprung_mass({"mass": ms, "stiffness": ks, "damping": 0.0,
+                              "unsprung_mass": mu, "contact_stiffness": kc})  # fmt: skip
+    lam = np.linalg.eigvals(state_matrix(train, law))
+    found = np.sort(np.abs(lam[lam.imag > 0]))
+    b, c = ms * (ks + kc) + mu * ks, ks * kc
+    roots = np.sort(
+        np.sqrt((b + np.array([-1, 1]) * np.sqrt(b**2 - 4 * ms * mu * c)) / (2 * ms * mu))
+    )
+    assert found == pytest.approx(roots, rel=1e-9)
+    assert train.dofs == ("z", "z_u1") and train.recorded == ("z", "z_u1")
+    assert law.f0 == pytest.approx((ms + mu) * G_ACC)
+
+
+def test_a_row_of_two_axle_bodies_crawling_over_model_b_gives_the_static_fe(config, bases):
+    """Three two-axle sprung bodies (``count`` 3, 7 m apart, 4 m axles) each axle through an
+    unsprung mass on a contact spring, at 2 m/s over model B by the pipeline's path: when the
+    middle body's centre is over mid-span the girder deflection there is the static FE
+    solution of the full mesh under the six axle loads (body share plus unsprung mass each),
+    to 2e-3 as the single car's crawl over model A."""
+    from maglev_bridge.interaction.runner import run_case
+    from maglev_bridge.pipeline.cases import case_sections, expand
+    from maglev_bridge.structure.bridge import build_mesh
+    from maglev_bridge.structure.static import point_loads
+
+    row = {"type": "sprung_mass", "mass": 5750.0, "stiffness": 1.595e6, "damping": 5.0e4,
+           "axle_spacing": 4.0, "pitch_inertia": 5750.0 * 1.5**2, "count": 3, "spacing": 7.0,
+           "unsprung_mass": 600.0, "contact_stiffness": 2.0e8,
+           "contact_damping": 1.0e4}  # fmt: skip
+    cfg = config | {"vehicles": config["vehicles"] | {"row": row}}
+    case = {"model": "B", "speed_kmh": 7.2, "vehicle": "row"}
+    variants, _ = expand(cfg | {"studies": {}, "sweeps": {}, "cases": {"B_row": case}})
+    sections = case_sections(cfg, variants, case)
+    guard = sections["simulation"]["dt_guard"] | {"period_error": 1.0}
+    sections["simulation"] = sections["simulation"] | {
+        "dt": 2e-3, "free_vibration": 0.0, "dt_guard": guard,
+    }  # fmt: skip
+    sections["modal"] = {"truncation": "static"}
+    h, meta = run_case(bases["B"], case, sections, "B_row_crawl")
+    assert meta["stability"]["stable"]
+    nose = 12.5 + 2.0 + 7.0  # the middle body's centre over mid-span
+    axles = nose - np.array([0.0, 4.0, 7.0, 11.0, 14.0, 18.0])
+    loads = np.full(6, (5750.0 / 2 + 600.0) * G_ACC)
+    static = point_loads(build_mesh(config, "B"), "girder_0", axles, loads, 12.5)
+    assert np.interp(nose, h.x_nose, h.bridge_disp) == pytest.approx(static["girder_0"], rel=2e-3)

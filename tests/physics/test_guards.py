@@ -344,6 +344,27 @@ BAD = {
         "config key 'vehicles.car.axle_spacing': contact points 0.005 m apart, closer than "
         "simulation.shape_step = 0.01 m",
     ),
+    "sprung bodies that overlap": (
+        "vehicles: {car: {type: sprung_mass, mass: 5750.0, stiffness: 1.0e+6, damping: 0.0, "
+        "axle_spacing: 4.0, pitch_inertia: 1000.0, count: 2, spacing: 3.0}}",
+        "config key 'vehicles.car.spacing': 3 m between body centres, shorter than the bodies' "
+        "axle_spacing 4 m",
+    ),
+    "sprung bodies counted without their spacing": (
+        "vehicles: {car: {type: sprung_mass, mass: 5750.0, stiffness: 1.0e+6, damping: 0.0, "
+        "count: 3}}",
+        "config key 'vehicles.car': 'spacing' is a dependency of 'count'",
+    ),
+    "an unsprung mass without its contact spring": (
+        "vehicles: {car: {type: sprung_mass, mass: 5750.0, stiffness: 1.0e+6, damping: 0.0, "
+        "unsprung_mass: 500.0}}",
+        "config key 'vehicles.car': 'contact_stiffness' is a dependency of 'unsprung_mass'",
+    ),
+    "an unsprung mass with a negative contact spring": (
+        "vehicles: {car: {type: sprung_mass, mass: 5750.0, stiffness: 1.0e+6, damping: 0.0, "
+        "unsprung_mass: 500.0, contact_stiffness: -1.0}}",
+        "config key 'vehicles.car.contact_stiffness': -1.0 is less than or equal to the minimum",
+    ),
     "moving forces that coincide": (
         "vehicles: {f: {type: moving_force, force: 1.0e+5, count: 2, spacing: 0.0}}",
         "config key 'vehicles.f.spacing': contact points 0 m apart, closer than",

@@ -214,7 +214,7 @@ properties:
           then:
             additionalProperties: false
             required: [mass, stiffness, damping]
-            dependentRequired: {axle_spacing: [pitch_inertia], pitch_inertia: [axle_spacing]}
+            dependentRequired: {axle_spacing: [pitch_inertia], pitch_inertia: [axle_spacing], count: [spacing], spacing: [count], unsprung_mass: [contact_stiffness], contact_stiffness: [unsprung_mass], contact_damping: [unsprung_mass]}
             properties:
               type: {}
               mass: {type: number, minimum: 1, maximum: 1.0e+6, description: "sprung mass [kg]"}
@@ -222,6 +222,11 @@ properties:
               damping: {type: number, minimum: 0, maximum: 1.0e+8, description: "suspension damping of each contact [N s/m]"}
               axle_spacing: {type: number, exclusiveMinimum: 0, maximum: 100, description: "distance between the two contacts of a two-axle body [m] (with pitch_inertia)"}
               pitch_inertia: {type: number, exclusiveMinimum: 0, maximum: 1.0e+8, description: "pitch inertia about the centre of mass of a two-axle body [kg m^2] (with axle_spacing)"}
+              count: {type: integer, minimum: 1, maximum: 100, description: "equal bodies in a row (default 1) [-]"}
+              spacing: {type: number, exclusiveMinimum: 0, maximum: 100, description: "centre-to-centre distance of consecutive bodies [m] (with count; at least axle_spacing)"}
+              unsprung_mass: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, description: "mass under each contact's suspension, riding the structure on the contact spring [kg] (with contact_stiffness)"}
+              contact_stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+11, description: "spring between each unsprung mass and the structure [N/m]"}
+              contact_damping: {type: number, minimum: 0, maximum: 1.0e+8, description: "dashpot beside each contact spring [N s/m] (default 0)"}
         - if: {properties: {type: {const: moving_force}}}
           then:
             additionalProperties: false

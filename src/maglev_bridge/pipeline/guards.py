@@ -425,14 +425,25 @@ def _vehicle_key(config: dict[str, Any], variant: str, vehicle: str) -> str:
 
 def _spacing_messages(config: dict[str, Any], variant: str, vehicle: str, train) -> list[str]:
     """Contact points closer than ``simulation.shape_step`` would share a cell of the shape
-    tables that place them on the structure."""
+    tables that place them on the structure; sprung bodies closer than their axles overlap."""
+    entry = config["vehicles"][vehicle]
+    kind, axles = entry["type"], entry.get("axle_spacing", 0.0)
+    if kind == registry.SPRUNG and entry.get("count", 1) > 1 and entry["spacing"] < axles:
+        return [f"config key 'vehicles.{vehicle}.spacing': {entry['spacing']:g} m between body "
+                f"centres, shorter than the bodies' axle_spacing {axles:g} m: they would "
+                f"overlap (allowed: at least {axles:g} m)"]  # fmt: skip
     gaps = np.diff(np.sort(train.point_x(0.0)))
     step = config["simulation"]["shape_step"]
     if not len(gaps) or gaps.min() >= step * (1 - 1e-9):
         return []
-    kind = config["vehicles"][vehicle]["type"]
     if kind != registry.EMS:
-        where = f"vehicles.{vehicle}." + ("axle_spacing" if kind == registry.SPRUNG else "spacing")
+        between = entry.get("spacing", 0.0) - axles  # contacts of neighbouring bodies
+        inner = (
+            kind == registry.SPRUNG
+            and "axle_spacing" in entry
+            and (entry.get("count", 1) == 1 or axles <= between)
+        )
+        where = f"vehicles.{vehicle}." + ("axle_spacing" if inner else "spacing")
     else:
         where = _where(config, variant, "train", "l_s", vehicle)
     return [

@@ -9,9 +9,11 @@ entry's ``type`` under ``vehicle`` and, by type,
   merged by ``pipeline.cases.vehicle_sections``); with ``levitation: passive`` the same train
   with each force point's closed loop replaced by its linearisation at rest, a passive
   spring-dashpot (``passive_levitation``);
-* ``sprung_mass``: a passive rigid body on spring-dampers whose lower ends ride on the
-  structure (Yang & Yau 1997): one contact, or two at +-axle_spacing / 2 with a pitch
-  inertia (``sprung_mass``, ``contact.SpringContact``); its parameters are the entry's own;
+* ``sprung_mass``: passive rigid bodies (``count`` at ``spacing``) on spring-dampers whose
+  lower ends ride on the structure (Yang & Yau 1997): one contact, or two at
+  +-axle_spacing / 2 with a pitch inertia, each directly or through an unsprung mass on a
+  contact spring (``sprung_mass``, ``contact.SpringContact``); its parameters are the entry's
+  own;
 * ``moving_force``: ``count`` equal constant forces ``force`` at ``spacing`` (Fryba's moving
   load, the closed-form limit: no vehicle dynamics; ``moving_force``, ``contact.ConstantForce``).
 
@@ -37,28 +39,53 @@ TYPES = tuple(SECTIONS)
 
 
 def sprung_mass(vehicle: dict[str, Any], g: float = G_ACC) -> tuple[Train, SpringContact]:
-    """A rigid body on springs whose lower ends ride on the structure, and their spring-damper
-    law: one contact (DOF z, upward) or, with ``axle_spacing`` s and ``pitch_inertia`` J, two
-    at +-s/2 from the centre of mass (DOFs z and theta, nose-up; the front contact first, at
-    the vehicle's nose), each carrying half the weight."""
-    mass, weight = vehicle["mass"], vehicle["mass"] * g
+    """``count`` (default 1) equal rigid bodies, ``spacing`` [m] apart (centre to centre), on
+    springs whose lower ends ride on the structure, and their spring-damper law: one contact
+    per body (DOF z, upward) or, with ``axle_spacing`` s and ``pitch_inertia`` J, two at +-s/2
+    from its centre of mass (DOFs z and theta, nose-up; the front contact first, the first
+    body's at the vehicle's nose), each carrying an equal share of the weight. With
+    ``unsprung_mass`` m_u each contact rides through its own unsprung mass (DOF z_u<j>) on a
+    contact spring ``contact_stiffness`` (dashpot ``contact_damping``, default 0), the
+    suspension (``stiffness``, ``damping``) between the body and it (Yang & Yau's sprung mass
+    over a wheel)."""
+    mass = vehicle["mass"]
     if "axle_spacing" in vehicle:
         half = vehicle["axle_spacing"] / 2
-        offsets = np.array([half, -half])
-        M, B, dofs = (
-            np.diag([mass, vehicle["pitch_inertia"]]),
-            np.vstack([np.ones(2), offsets]),
-            ("z", "theta"),
-        )
+        offsets, body = np.array([half, -half]), np.vstack([np.ones(2), [half, -half]])
+        M_body, dofs = np.diag([mass, vehicle["pitch_inertia"]]), ["z", "theta"]
     else:
-        half, offsets, M, B, dofs = 0.0, np.zeros(1), np.array([[mass]]), np.ones((1, 1)), ("z",)
-    n_dof = len(dofs)
+        half, offsets, body, M_body, dofs = (
+            0.0,
+            np.zeros(1),
+            np.ones((1, 1)),
+            np.array([[mass]]),
+            ["z"],
+        )
+    n_c, n_b = len(offsets), len(dofs)
+    weight = (mass + vehicle.get("unsprung_mass", 0.0) * n_c) * g / n_c  # per contact
+    count, spacing = vehicle.get("count", 1), vehicle.get("spacing", 0.0)
+    geometry = {
+        "point_offsets": offsets, "module_offsets": -half - spacing * np.arange(count),
+        "module_pitch": spacing if count > 1 else 2 * half, "magnet_length": 0.0,
+        "static_force": weight,
+    }  # fmt: skip
+    if "unsprung_mass" not in vehicle:
+        n = n_b
+        train = Train(M=M_body, C=np.zeros((n, n)), K=np.zeros((n, n)), B=body, dofs=tuple(dofs),
+                      recorded=("z", dofs[-1]), **geometry)  # fmt: skip
+        return train, SpringContact(vehicle["stiffness"], vehicle["damping"], weight)
+    n = n_b + n_c  # the body's DOFs, then one unsprung mass per contact
+    M = np.zeros((n, n))
+    M[:n_b, :n_b] = M_body
+    M[n_b:, n_b:] = vehicle["unsprung_mass"] * np.eye(n_c)
+    stretch = np.vstack([body, -np.eye(n_c)])  # (n, n_c): body point j minus unsprung j
+    unsprung, pattern = [f"z_u{j + 1}" for j in range(n_c)], stretch @ stretch.T
     train = Train(
-        M=M, C=np.zeros((n_dof, n_dof)), K=np.zeros((n_dof, n_dof)), B=B, point_offsets=offsets,
-        module_offsets=np.array([-half]), module_pitch=2 * half, magnet_length=0.0,
-        static_force=weight / len(offsets), dofs=dofs, recorded=("z", dofs[-1]),
+        M=M, C=vehicle["damping"] * pattern, K=vehicle["stiffness"] * pattern,
+        B=np.vstack([np.zeros((n_b, n_c)), np.eye(n_c)]), dofs=(*dofs, *unsprung),
+        recorded=("z", unsprung[0]), **geometry,
     )  # fmt: skip
-    law = SpringContact(vehicle["stiffness"], vehicle["damping"], weight / len(offsets))
+    law = SpringContact(vehicle["contact_stiffness"], vehicle.get("contact_damping", 0.0), weight)
     return train, law
 
 
