@@ -220,6 +220,26 @@ def test_point_loads_on_the_contract_span_are_the_beam_formula(config, a):
     assert got == pytest.approx(exact, rel=1e-9, abs=1e-15)
 
 
+def crawl(config, name, vehicle, model, basis):
+    """The config's vehicle entry ``name`` = ``vehicle`` crawling at 2 m/s over ``model`` by
+    the pipeline's path (``case_sections``, ``run_case``), quasi-static: dt = 2 ms (the
+    period-error guard opened, as for the train's crawl), no free vibration, the static
+    correction of the modes left out. Returns (history, meta)."""
+    from maglev_bridge.interaction.runner import run_case
+    from maglev_bridge.pipeline.cases import case_sections, expand
+
+    cfg = config | {"vehicles": config["vehicles"] | {name: vehicle}}
+    case = {"model": model, "speed_kmh": 7.2, "vehicle": name}
+    variants, _ = expand(cfg | {"studies": {}, "sweeps": {}, "cases": {"crawl": case}})
+    sections = case_sections(cfg, variants, case)
+    guard = sections["simulation"]["dt_guard"] | {"period_error": 1.0}
+    sections["simulation"] = sections["simulation"] | {
+        "dt": 2e-3, "free_vibration": 0.0, "dt_guard": guard,
+    }  # fmt: skip
+    sections["modal"] = {"truncation": "static"}
+    return run_case(basis, case, sections, f"{model}_{name}_crawl")
+
+
 def test_a_two_axle_car_crawling_over_model_a_gives_the_static_fe_deflection(config, bases):
     """A damped two-axle sprung car (config entry type ``sprung_mass``, 4 m axles) at 2 m/s
     over model A, run by the pipeline's path: when its centre is over mid-span, the girder
@@ -227,23 +247,12 @@ def test_a_two_axle_car_crawling_over_model_a_gives_the_static_fe_deflection(con
     modal truncation) under its two axle loads on the rail (``static.point_loads``). The
     quasi-static run takes dt = 2 ms (the period-error guard opened, as for the train's crawl)
     and the static correction."""
-    from maglev_bridge.interaction.runner import run_case
-    from maglev_bridge.pipeline.cases import case_sections, expand
     from maglev_bridge.structure.bridge import build_mesh
     from maglev_bridge.structure.static import point_loads
 
     car = {"type": "sprung_mass", "mass": 5750.0, "stiffness": 1.595e6, "damping": 5.0e4,
            "axle_spacing": 4.0, "pitch_inertia": 5750.0 * 1.5**2}  # fmt: skip
-    cfg = config | {"vehicles": config["vehicles"] | {"car": car}}
-    case = {"model": "A", "speed_kmh": 7.2, "vehicle": "car"}
-    variants, _ = expand(cfg | {"studies": {}, "cases": {"A_7.2": case}})
-    sections = case_sections(cfg, variants, case)
-    guard = sections["simulation"]["dt_guard"] | {"period_error": 1.0}
-    sections["simulation"] = sections["simulation"] | {
-        "dt": 2e-3, "free_vibration": 0.0, "dt_guard": guard,
-    }  # fmt: skip
-    sections["modal"] = {"truncation": "static"}
-    h, _ = run_case(bases["A"], case, sections, "A_car_crawl")
+    h, _ = crawl(config, "car", car, "A", bases["A"])
     centre = 12.5 + 2.0  # the nose (the front axle) 2 m past mid-span
     weight = np.full(2, 5750.0 * G_ACC / 2)
     static = point_loads(build_mesh(config, "A"), "rail_0", np.array([14.5, 10.5]), weight, 12.5)
@@ -463,8 +472,6 @@ def test_a_row_of_two_axle_bodies_crawling_over_model_b_gives_the_static_fe(conf
     middle body's centre is over mid-span the girder deflection there is the static FE
     solution of the full mesh under the six axle loads (body share plus unsprung mass each),
     to 2e-3 as the single car's crawl over model A."""
-    from maglev_bridge.interaction.runner import run_case
-    from maglev_bridge.pipeline.cases import case_sections, expand
     from maglev_bridge.structure.bridge import build_mesh
     from maglev_bridge.structure.static import point_loads
 
@@ -472,16 +479,7 @@ def test_a_row_of_two_axle_bodies_crawling_over_model_b_gives_the_static_fe(conf
            "axle_spacing": 4.0, "pitch_inertia": 5750.0 * 1.5**2, "count": 3, "spacing": 7.0,
            "unsprung_mass": 600.0, "contact_stiffness": 2.0e8,
            "contact_damping": 1.0e4}  # fmt: skip
-    cfg = config | {"vehicles": config["vehicles"] | {"row": row}}
-    case = {"model": "B", "speed_kmh": 7.2, "vehicle": "row"}
-    variants, _ = expand(cfg | {"studies": {}, "sweeps": {}, "cases": {"B_row": case}})
-    sections = case_sections(cfg, variants, case)
-    guard = sections["simulation"]["dt_guard"] | {"period_error": 1.0}
-    sections["simulation"] = sections["simulation"] | {
-        "dt": 2e-3, "free_vibration": 0.0, "dt_guard": guard,
-    }  # fmt: skip
-    sections["modal"] = {"truncation": "static"}
-    h, meta = run_case(bases["B"], case, sections, "B_row_crawl")
+    h, meta = crawl(config, "row", row, "B", bases["B"])
     assert meta["stability"]["stable"]
     nose = 12.5 + 2.0 + 7.0  # the middle body's centre over mid-span
     axles = nose - np.array([0.0, 4.0, 7.0, 11.0, 14.0, 18.0])

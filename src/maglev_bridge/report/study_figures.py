@@ -104,19 +104,26 @@ def sweep(csv: pd.DataFrame, swept: list[str]) -> dict[str, Any]:
                             label, style))  # fmt: skip
         return out
 
-    rows = [
-        {"lines": lines("bridge_defl_max", "bridge"),
-         "ylabel": qty.axis_label("bridge_defl_max", "max defl."), "title": "bridge deflection"},
-        *_acc_panels(csv, lines),
-        {"lines": lines("force_std", "force"), "ylabel": qty.axis_label("force_std", "std"),
-         "title": "suspension-force fluctuation (leading point)"},
-        {"lines": lines("gap_std", "gap"), "ylabel": qty.axis_label("gap_std", "std"),
-         "title": "gap fluctuation (leading point)"},
-    ]  # fmt: skip
-    for r in rows:
-        r["legend_outside"] = True
+    rows = _response_rows(csv, lines, "bridge deflection", gap=True)
     xlabel = qty.axis_label("speed_kmh") if x == "speed_kmh" else x
     return {"rows": rows, "xlabel": xlabel, "height": 1.75, "width": 8.0}
+
+
+def _response_rows(table: pd.DataFrame, lines, deflection: str, gap: bool) -> list[dict]:
+    """Panels of a study's responses, legends outside: the bridge deflection (titled
+    ``deflection``), the accelerations at each cut-off, the force fluctuation and, with
+    ``gap``, the gap's; ``lines(column, what)`` gives each panel's lines."""
+    rows = [
+        {"lines": lines("bridge_defl_max", "bridge"),
+         "ylabel": qty.axis_label("bridge_defl_max", "max defl."), "title": deflection},
+        *_acc_panels(table, lines),
+        {"lines": lines("force_std", "force"), "ylabel": qty.axis_label("force_std", "std"),
+         "title": "suspension-force fluctuation (leading point)"},
+    ]  # fmt: skip
+    if gap:
+        rows.append({"lines": lines("gap_std", "gap"), "ylabel": qty.axis_label("gap_std", "std"),
+                     "title": "gap fluctuation (leading point)"})  # fmt: skip
+    return [r | {"legend_outside": True} for r in rows]
 
 
 def structures_vs_speed(csv: pd.DataFrame) -> dict[str, Any]:
@@ -134,17 +141,8 @@ def structures_vs_speed(csv: pd.DataFrame) -> dict[str, Any]:
             for x, y, label in _by_model(csv, column, what)
         ]
 
-    rows = [
-        {"lines": lines("bridge_defl_max", "bridge"),
-         "ylabel": qty.axis_label("bridge_defl_max", "max defl."),
-         "title": "bridge deflection at the output point"},
-        *_acc_panels(csv, lines),
-        {"lines": lines("force_std", "force"), "ylabel": qty.axis_label("force_std", "std"),
-         "title": "suspension-force fluctuation (leading point)"},
-    ]  # fmt: skip
-    for r in rows:
-        r["legend_outside"] = True
-    return {"rows": rows, "xlabel": "speed [km/h]", "height": 1.75, "width": 8.0}
+    rows = _response_rows(csv, lines, "bridge deflection at the output point", gap=False)
+    return {"rows": rows, "xlabel": qty.axis_label("speed_kmh"), "height": 1.75, "width": 8.0}
 
 
 def irregularity_spread(csv: pd.DataFrame) -> dict[str, Any]:
