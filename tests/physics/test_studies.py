@@ -173,6 +173,7 @@ def test_a_sweep_expands_every_axis_and_shares_the_runs_the_config_makes(config)
     assert cases["B_zeta0.035_60_beijing_s1"] == {"model": "B_zeta0.035", "speed_kmh": 60.0,
                                                   "vehicle": "beijing_s1"}  # fmt: skip
     assert cases["A_40"] == {"model": "A", "speed_kmh": 40.0}  # the speed sweep's, unchanged
+    assert cases["A_60"] == {"model": "A", "speed_kmh": 60.0}  # shared: no vehicle key added
     sections = studies.variant_sections(cfg, variants, "A_zeta0.035")
     assert sections["bridge"]["damping"] == {**config["bridge"]["damping"], "zeta": 0.035}
     assert "A_zeta0.02" not in variants

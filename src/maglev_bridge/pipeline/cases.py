@@ -75,11 +75,16 @@ def _name(x: float) -> str:
 
 
 def _sweep(config: dict[str, Any], s: dict[str, Any]) -> tuple[dict, dict]:
-    """Models x parameter values x vehicles x speeds (``sweep_axes``): its variants and cases."""
+    """Models x parameter values x vehicles x speeds (``sweep_axes``): its variants and cases,
+    a case naming its vehicle only where it is not the config's (so a run another study makes
+    is the same case entry)."""
     axes = sweep_axes(config, s)
     variants = {row["model"]: v for row in axes.values() if (v := row.pop("variant", None))}
-    case_keys = ("model", "speed_kmh", "vehicle") if "vehicles" in s else ("model", "speed_kmh")
-    return variants, {name: {k: row[k] for k in case_keys} for name, row in axes.items()}
+    cases = {}
+    for name, row in axes.items():
+        own = {"vehicle": row["vehicle"]} if row["vehicle"] != config["vehicle"] else {}
+        cases[name] = {"model": row["model"], "speed_kmh": row["speed_kmh"]} | own
+    return variants, cases
 
 
 def parameter_variant(model: str, key: str, value: Any) -> tuple[str, dict[str, Any]]:
