@@ -283,14 +283,24 @@ def fryba_series(structure, forces, speed, t, n_terms=60):
     return out
 
 
-def test_moving_forces_through_the_pipeline_are_frybas_series(config):
+LONG_ROW = {"type": "moving_force", "force": 1.0e5, "count": 6, "spacing": 8.0}  # 40 m > 25 m
+
+
+@pytest.mark.parametrize(
+    "entry, approach",
+    [(None, None), (LONG_ROW, 0.0)],
+    ids=["two_forces", "a row longer than the span with no approach"],
+)
+def test_moving_forces_through_the_pipeline_are_frybas_series(config, entry, approach):
     """The config entry ``two_forces`` (type moving_force: two 100 kN forces 4 m apart) on
     the contract's undamped simple span at 100 km/h, the pipeline's path, against Fryba's
     series for each force superposed (60 exact terms; the free vibration after each leaves):
     measured on the FE basis to 150 Hz with the config's truncation at dt = 1e-4 s, the peak
     -1.1e-6 off and the whole history within 2.5e-5 of the peak; asserted at 1e-4 and 3e-4
     (the dt error of the basis' top modes). The carrier body never moves and the contact
-    forces stay the loads."""
+    forces stay the loads. The edge: six forces over 40 m, longer than the span, the nose
+    starting at the span's end (``simulation.approach`` 0), forces entering while others
+    leave: measured +5.3e-6 on the peak and 1.8e-5 over the history, the same tolerances."""
     from maglev_bridge.interaction.runner import run_case
     from maglev_bridge.pipeline.cases import case_sections, expand
     from maglev_bridge.structure.bridge import model_basis
@@ -298,14 +308,17 @@ def test_moving_forces_through_the_pipeline_are_frybas_series(config):
     c = contracts.load(CONTRACTS[0])
     span = contracts.span_config(config, c["structure"])
     span["bridge"]["damping"]["zeta"] = 0.0
+    if entry is not None:
+        span["vehicles"] = span["vehicles"] | {"two_forces": entry}
+        span["simulation"] = span["simulation"] | {"approach": approach}
     case = {"model": "contract", "speed_kmh": 100.0, "vehicle": "two_forces"}
     variants, _ = expand(span | {"studies": {}, "cases": {"contract_100": case}})
     sections = case_sections(span, variants, case)
     sections["simulation"] = sections["simulation"] | {"dt": 1e-4}
     basis = model_basis(span, "contract", span["modal"]["f_max"], 1.0)
     h, _ = run_case(basis, case, sections, "contract_100")
-    entry, v = config["vehicles"]["two_forces"], 100.0 / 3.6
-    forces = [(entry["force"], 0.0), (entry["force"], entry["spacing"] / v)]
+    entry, v = span["vehicles"]["two_forces"], 100.0 / 3.6
+    forces = [(entry["force"], j * entry["spacing"] / v) for j in range(entry["count"])]
     t = h.x_nose / v  # the first force at x = 0 at t = 0
     exact = fryba_series(c["structure"], forces, v, t)
     peak_error = h.bridge_disp.max() / exact.max() - 1
