@@ -199,3 +199,29 @@ def test_a_study_runs_only_its_own_cases_beside_a_sweep(config):
     assert studies.study_cases(cfg, "viaduct") == alone
     assert "A_100_beijing_s1" in studies.expand(cfg)[1]
     assert not any(c.startswith("A_") for c in alone)
+
+
+def test_a_swept_parameter_is_plotted_against_its_schema_unit():
+    """The x axis of a parameter sweep carries the key's unit from the config schema's
+    description; a switch (no unit) is its key alone; a key the schema lacks is refused by
+    name. The lines of one model and speed run along the parameter, sorted."""
+    import pandas as pd
+
+    from maglev_bridge.pipeline.config import key_unit
+    from maglev_bridge.report.study_figures import sweep
+
+    assert key_unit("controller.kp") == "A/m"
+    assert key_unit("bridge.damping.zeta") == "-"
+    assert key_unit("bridge.supports.torsion_restrained") is None
+    with pytest.raises(KeyError, match="'bridge.dampng.zeta'.*'dampng'"):
+        key_unit("bridge.dampng.zeta")
+    key = "bridge.damping.zeta"
+    table = pd.DataFrame({"model": ["A"] * 3, "speed_kmh": [100.0] * 3, key: [0.05, 0.02, 0.035],
+                          "bridge_defl_max": [1.0, 3.0, 2.0], "force_std": [1.0] * 3,
+                          "gap_std": [1.0] * 3, "bridge_acc20_max": [1.0] * 3,
+                          "rail_acc20_max": [1.0] * 3})  # fmt: skip
+    figure = sweep(table, [key], {key: "-"})
+    assert figure["xlabel"] == "bridge.damping.zeta [-]"
+    x, y, _, _ = figure["rows"][0]["lines"][0]
+    assert x.tolist() == [0.02, 0.035, 0.05] and y.tolist() == pytest.approx([3e3, 2e3, 1e3])
+    assert sweep(table, [key])["xlabel"] == key

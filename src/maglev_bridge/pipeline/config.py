@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 from pathlib import Path
 from typing import Any
 
@@ -70,6 +71,22 @@ def load_schema(schema_path: Path | str = SCHEMA) -> dict[str, Any]:
         name: {"$ref": f"#/$defs/study_{s.kind}"} for name, s in STUDIES.items()
     }
     return schema
+
+
+def key_unit(key: str, schema_path: Path | str = SCHEMA) -> str | None:
+    """The unit of the dotted config ``key``: the first ``[...]`` of its schema description
+    (``controller.kp`` -> ``A/m``); None for a key without one (a switch, a name). Raise
+    ``KeyError`` naming a key the schema does not have."""
+    schema = load_schema(schema_path)
+    node: dict[str, Any] = schema
+    for part in key.split("."):
+        if "$ref" in node:
+            node = schema["$defs"][node["$ref"].rsplit("/", 1)[-1]]
+        if part not in node.get("properties", {}):
+            raise KeyError(f"config key {key!r}: the schema has no {part!r} there")
+        node = node["properties"][part]
+    unit = re.search(r"\[([^\]]+)\]", node.get("description", ""))
+    return unit.group(1) if unit else None
 
 
 def _is_integer(_checker: Any, value: Any) -> bool:

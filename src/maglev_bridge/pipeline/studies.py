@@ -16,6 +16,7 @@ from ..structure.description import mesh
 from ..structure.static import uniform_line_load
 from ..vehicle.train import build_train
 from . import io
+from .config import key_unit
 from .log import log
 
 
@@ -194,7 +195,8 @@ def sweep_axes_stage(
     metric_jsons: list[str | Path], axes: dict[str, dict[str, Any]], csv: str | Path
 ) -> dict[str, Any]:
     """Table of a sweep of config ``sweeps`` (``cases.sweep_table_axes``): per case its swept
-    values (model, speed, vehicle, parameter) then the study columns; the figure's params."""
+    values (model, speed, vehicle, parameter) then the study columns; the figure's params (the
+    swept columns, the parameter's unit from the config schema)."""
     rows = studies.metric_rows([io.load_json(p) for p in metric_jsons])
     table = pd.DataFrame([axes[r["case"]] | r | axes[r["case"]] for r in rows])
     first = ["case", *next(iter(axes.values()))]
@@ -202,7 +204,7 @@ def sweep_axes_stage(
     io.save_table(csv, table)
     swept = [c for c in first if c not in ("case", "model", "speed_kmh")]
     log.info("sweep: %d runs over %s", len(table), ", ".join(["model", "speed_kmh", *swept]))
-    return {"swept": swept}
+    return {"swept": swept, "units": {k: key_unit(k) for k in swept if k != "vehicle"}}
 
 
 def study_stage(

@@ -73,10 +73,13 @@ def speed_sweep(csv: pd.DataFrame, marks: list[tuple[float, str]]) -> dict[str, 
             "footnote": "Dashed, predicted resonance speeds: " + key}  # fmt: skip
 
 
-def sweep(csv: pd.DataFrame, swept: list[str]) -> dict[str, Any]:
+def sweep(
+    csv: pd.DataFrame, swept: list[str], units: dict[str, str | None] | None = None
+) -> dict[str, Any]:
     """A sweep of config ``sweeps``: deflection, the accelerations at each cut-off, force and
-    gap fluctuation against the swept parameter (its column, ``swept`` beyond the vehicle),
-    else against the speed; one line per model, vehicle and (against the parameter) speed."""
+    gap fluctuation against the swept parameter (its column, ``swept`` beyond the vehicle; its
+    unit in ``units``, none for a switch), else against the speed; one line per model, vehicle
+    and (against the parameter) speed."""
     param = [c for c in swept if c != "vehicle"]
     x = param[0] if param else "speed_kmh"
     keys = [c for c in ("model", "vehicle", "speed_kmh", *param) if c in csv.columns and c != x]
@@ -105,7 +108,8 @@ def sweep(csv: pd.DataFrame, swept: list[str]) -> dict[str, Any]:
         return out
 
     rows = _response_rows(csv, lines, "bridge deflection", gap=True)
-    xlabel = qty.axis_label("speed_kmh") if x == "speed_kmh" else x
+    unit = (units or {}).get(x)
+    xlabel = qty.axis_label("speed_kmh") if x == "speed_kmh" else f"{x} [{unit}]" if unit else x
     return {"rows": rows, "xlabel": xlabel, "height": 1.75, "width": 8.0}
 
 
