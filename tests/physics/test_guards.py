@@ -260,6 +260,16 @@ BAD = {
         "config key 'sweeps.z.parameter.values': -0.01 as bridge.damping.zeta: -0.01 is less "
         "than the minimum of 0",
     ),
+    "a swept gain below i0/c0, named by the sweep": (
+        "sweeps: {z: {models: [A], speeds_kmh: [100.0], parameter: {key: controller.kp, "
+        "values: [4140.0, 1.0]}}}",
+        "config key 'sweeps.z.parameter.values': 1.0 A/m must exceed i0/c0 = 3185 A/m",
+    ),
+    "a swept gain that reverses the coil current, named by the sweep": (
+        "sweeps: {z: {models: [A], speeds_kmh: [100.0], parameter: {key: controller.kp, "
+        "values: [5000.0]}}}",
+        "config key 'sweeps.z.parameter.values': 5000 A/m reverses the coil current",
+    ),
     "a sweep of an unknown vehicle": (
         "sweeps: {z: {models: [A], speeds_kmh: [100.0], vehicles: [changsha, maglev9]}}",
         "config key 'sweeps.z.vehicles': 'maglev9' is not an entry of vehicles",

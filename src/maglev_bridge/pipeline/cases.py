@@ -100,6 +100,18 @@ def parameter_variant(model: str, key: str, value: Any) -> tuple[str, dict[str, 
     return f"{model}_{path[-1]}{text.replace('+', '').replace('-', 'm')}", entry
 
 
+def sweep_value_key(config: dict[str, Any], variant: str) -> str | None:
+    """Where a user edits the variant ``variant`` that a sweep's ``parameter`` generates
+    (``parameter_variant``): ``sweeps.<name>.parameter.values``; None for another variant."""
+    for name, s in config.get("sweeps", {}).items():
+        param = s.get("parameter")
+        for model in s["models"] if param else ():
+            if any(parameter_variant(model, param["key"], v)[0] == variant
+                   for v in param["values"]):  # fmt: skip
+                return f"sweeps.{name}.parameter.values"
+    return None
+
+
 def config_value(config: dict[str, Any], model: str, key: str) -> Any:
     """The value of the dotted config ``key`` that ``model`` (a model or a variant of
     ``config["variants"]``) runs with; None where it has none."""

@@ -27,6 +27,7 @@ from .cases import (
     case_sections,
     case_vehicle,
     structure_length,
+    sweep_value_key,
     variant_model,
     variant_sections,
     vehicle_sections,
@@ -206,10 +207,14 @@ def _where(
     config: dict[str, Any], variant: str, section: str, key: str, vehicle: str | None = None
 ) -> str:
     """The config key a user edits for ``section.key`` of a variant (and its vehicle): the
-    variant's override, the vehicle entry's, else the base section's."""
+    variant's override (a sweep's values for the variant its parameter makes), the vehicle
+    entry's, else the base section's."""
     own = config.get("variants", {}).get(variant, {}).get(section, {})
     if key in own:
         return f"variants.{variant}.{section}.{key}"
+    swept = sweep_value_key(config, variant)
+    if swept:
+        return swept
     entry = config["vehicles"][vehicle] if vehicle else {}
     if key in entry.get(section, {}):
         return f"vehicles.{vehicle}.{section}.{key}"
@@ -412,9 +417,10 @@ def _vehicle_messages(
 
 
 def _vehicle_key(config: dict[str, Any], variant: str, vehicle: str) -> str:
-    """Where a vehicle's gains are edited: a variant's, a vehicle entry's, the base section."""
+    """Where a vehicle's gains are edited: a variant's (a sweep's values for the variant its
+    parameter makes), a vehicle entry's, the base section."""
     if variant not in config["models"]:
-        return f"variants.{variant}"
+        return sweep_value_key(config, variant) or f"variants.{variant}"
     if (
         config["vehicles"][vehicle]["type"] != registry.EMS
         or "controller" in config["vehicles"][vehicle]
