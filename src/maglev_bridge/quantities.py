@@ -93,15 +93,21 @@ RUN: dict[str, Quantity] = {
     ),
     "rail_local_share": Q("-", "rail_local_defl_max / rail_defl_max", "local deflection share"),
     # suspension force and gap: force point 0, the rear magnet pair of the leading module (the
-    # paper does not say which point its Figs. 11, 12 and 16 show), unless *_front or *_all
+    # paper does not say which point its Figs. 11, 12 and 16 show), unless *_front or *_all; for
+    # a sprung or passive vehicle the leading contact, its gap the contact spring's stretch
     "force_std": Q(
         "N",
-        "standard deviation of the force of point 0 (leading module, rear pair)",
+        "standard deviation of the force of point 0 (leading module, rear pair; else the leading "
+        "contact)",
         "force std",
         sign=ATTRACTION,
     ),
     "gap_std": Q(
-        "m", "standard deviation of the gap of point 0 (leading module, rear pair)", "gap std", MM
+        "m",
+        "standard deviation of the gap of point 0 (leading module, rear pair; else the leading "
+        "contact's spring stretch)",
+        "gap std",
+        MM,
     ),
     "force_range": Q("N", "max - min of the force of point 0", "force range"),
     "gap_range": Q("m", "max - min of the gap of point 0", "gap range", MM),
@@ -123,7 +129,7 @@ RUN: dict[str, Quantity] = {
     "force_mean": Q("N", "mean force over every point and step", sign=ATTRACTION),
     "gap_mean": Q("m", "mean gap over every point and step", shown=MM),
     "force_rated": Q("N", "static (rated) force per point", sign=ATTRACTION),
-    "gap_rated": Q("m", "rated gap c0", shown=MM),
+    "gap_rated": Q("m", "rated gap c0 (0 for a spring contact)", shown=MM),
     "force_{force_band}_freq": Q(
         "Hz",
         "force spectrum (deviation from rated): peak frequency in the {force_band} band{range}",
