@@ -11,7 +11,10 @@ from maglev_bridge.analysis import contracts
 from maglev_bridge.errors import ParameterError
 from maglev_bridge.vehicle.train import G_ACC
 
-CONTRACTS = sorted((Path(__file__).parents[1] / "contracts").glob("*.yaml"))
+CONTRACTS_DIR = Path(__file__).parents[1] / "contracts"
+CONTRACTS = sorted(CONTRACTS_DIR.glob("*.yaml"))
+YANG_YAU = CONTRACTS_DIR / "yang_yau_1997.yaml"
+TWO_AXLE = CONTRACTS_DIR / "yang_yau_1997_two_axle.yaml"
 
 
 @pytest.fixture(scope="module", params=CONTRACTS, ids=[p.stem for p in CONTRACTS])
@@ -35,7 +38,7 @@ def test_every_reference_quantity_within_its_tolerance(measured):
 
 
 def _write(tmp_path, change):
-    c = yaml.safe_load(CONTRACTS[0].read_text())
+    c = yaml.safe_load(YANG_YAU.read_text())
     change(c)
     path = tmp_path / "contract.yaml"
     path.write_text(yaml.safe_dump(c))
@@ -131,18 +134,18 @@ TWO_AXLE_TOLERANCE = {"defl": 3e-3, "heave_acc": 3e-3, "force": 3e-3, "pitch_acc
 
 
 def test_a_damped_two_axle_car_against_an_independent_sine_series(config):
-    """The Yang & Yau span under a two-axle car (4 m axles, radius of gyration 1.5 m, dashpots
-    of 5e4 N s/m: the heave mode 12 % damped): the coupled loop on the FE basis to 500 Hz
-    (with the static correction) against ``sine_series_reference``, which shares no code with
-    it. Each history's largest and smallest value within ``TWO_AXLE_TOLERANCE`` of the
-    reference history's largest magnitude. The pitch acceleration steps where an axle's
-    dashpot meets the slope of the loaded span (c v w'(0)); its extremes converge with the
-    basis and dt: measured 0.96 % of its scale on the 150 Hz basis at dt = 1e-4 s, 0.44 % to
-    500 Hz, 0.36 % to 500 Hz at 5e-5 s; the other histories agree to 0.12 %."""
-    c = contracts.load(CONTRACTS[0])
-    car = c["vehicle"] | {"axle_spacing": 4.0, "pitch_inertia": 5750.0 * 1.5**2,
-                          "damping": 5.0e4}  # fmt: skip
-    h = contracts.run(c | {"vehicle": car}, config, f_max=500.0)["history"]
+    """The Yang & Yau span under the two-axle car of ``yang_yau_1997_two_axle.yaml`` (4 m axles,
+    radius of gyration 1.5 m, dashpots of 5e4 N s/m: the heave mode 12 % damped), its whole
+    histories (the contract checks extremes on the default basis): the coupled loop on the FE
+    basis to 500 Hz (with the static correction) against ``sine_series_reference``, which shares
+    no code with it. Each history's largest and smallest value within ``TWO_AXLE_TOLERANCE`` of
+    the reference history's largest magnitude. The pitch acceleration steps where an axle's
+    dashpot meets the slope of the loaded span (c v w'(0)); its extremes converge with the basis
+    and dt: measured 0.96 % of its scale on the 150 Hz basis at dt = 1e-4 s, 0.44 % to 500 Hz,
+    0.36 % to 500 Hz at 5e-5 s; the other histories agree to 0.12 %."""
+    c = contracts.load(TWO_AXLE)
+    car = c["vehicle"]
+    h = contracts.run(c, config, f_max=500.0)["history"]
     speed = c["speed_kmh"] / 3.6
     ref = sine_series_reference(c["structure"], car | {"g": c["g"]}, speed)
     on = (h.x_nose >= 0.0) & (h.x_nose <= ref["front"][-1])
@@ -159,6 +162,28 @@ def test_a_damped_two_axle_car_against_an_independent_sine_series(config):
             assert error <= TWO_AXLE_TOLERANCE[name], (name, extreme.__name__, error)
 
 
+def test_the_two_axle_contracts_reference_is_the_sine_series():
+    """``yang_yau_1997_two_axle.yaml``'s reference values are ``sine_series_reference``'s
+    (its source), re-derived here to the file's 6 digits (rel 5e-6: half a unit of the sixth
+    digit; the forces to their 0.1 N): a contract value cannot drift from what made it."""
+    c = contracts.load(TWO_AXLE)
+    car, L = c["vehicle"] | {"g": c["g"]}, c["structure"]["span"]
+    ref = sine_series_reference(c["structure"], car, c["speed_kmh"] / 3.6)
+    x, defl = ref["front"], ref["defl"]
+    derived = {
+        "midspan_defl_max": defl.max(),
+        "midspan_defl_mass_at_midspan": np.interp(L / 2, x, defl),
+        "midspan_defl_mass_leaving": np.interp(L, x, defl),
+        "mass_acc_max": np.abs(ref["heave_acc"]).max(),
+        "contact_force_max": ref["force"].max(),
+        "contact_force_min": ref["force"].min(),
+    }
+    assert set(derived) == set(c["reference"])
+    for name, value in derived.items():
+        given = c["reference"][name]["value"]
+        assert given == pytest.approx(value, rel=5e-6, abs=0.05 if "force" in name else 0), name
+
+
 def test_the_configs_sprung_mass_is_the_contracts_through_the_pipeline(config):
     """The config's vehicle entry ``yang_yau`` (type sprung_mass), run as a case on the
     contract's span by the pipeline's own path (``case_sections``, ``run_case``: its
@@ -170,7 +195,7 @@ def test_the_configs_sprung_mass_is_the_contracts_through_the_pipeline(config):
     from maglev_bridge.pipeline.cases import case_sections, expand
     from maglev_bridge.structure.bridge import model_basis
 
-    c = contracts.load(CONTRACTS[0])
+    c = contracts.load(YANG_YAU)
     vehicle = config["vehicles"]["yang_yau"]
     assert {k: vehicle[k] for k in ("mass", "stiffness", "damping")} == {
         k: c["vehicle"][k] for k in ("mass", "stiffness", "damping")
@@ -211,7 +236,7 @@ def test_point_loads_on_the_contract_span_are_the_beam_formula(config, a):
     from maglev_bridge.structure.bridge import build_mesh
     from maglev_bridge.structure.static import point_loads
 
-    s = contracts.load(CONTRACTS[0])["structure"]
+    s = contracts.load(YANG_YAU)["structure"]
     mesh = build_mesh(contracts.span_config(config, s), "contract")
     L, x, P = s["span"], 12.4, 1e5
     near, far = (x, L - a) if x <= a else (L - x, a)  # the output's and the load's distances
@@ -305,7 +330,7 @@ def test_moving_forces_through_the_pipeline_are_frybas_series(config, entry, app
     from maglev_bridge.pipeline.cases import case_sections, expand
     from maglev_bridge.structure.bridge import model_basis
 
-    c = contracts.load(CONTRACTS[0])
+    c = contracts.load(YANG_YAU)
     span = contracts.span_config(config, c["structure"])
     span["bridge"]["damping"]["zeta"] = 0.0
     if entry is not None:
