@@ -44,8 +44,10 @@ def test_a_runs_metrics_are_exactly_the_declared_keys(config, lowpass, lines):
 
 
 def test_a_metric_without_a_row_is_refused(config, monkeypatch):
-    """A key a run makes that the table does not declare (here: its row taken out)."""
-    monkeypatch.delitem(qty.RUN, "gap_range_front")
+    """A key a run makes that the table does not declare (here: its row taken out, in a copy
+    of the table: deleting and restoring the row would move it to the end, and every later
+    reader, results/README.md's check among them, would see another order)."""
+    monkeypatch.setattr(qty, "RUN", {k: v for k, v in qty.RUN.items() if k != "gap_range_front"})
     with pytest.raises(ValueError, match=r"not declared in .*RUN: \['gap_range_front'\]"):
         run_metrics(*_run(["bridge"]), config["metrics"])
 

@@ -137,11 +137,11 @@ def test_one_train_on_models_a_and_b_is_two_modal_jobs_not_four(tmp_path):
         "variants:\n  A_t: {base: A, train: {l_s: 0.7}}\n  B_t: {base: B, train: {l_s: 0.7}}\n"
         "cases:\n  A_t_100: {model: A_t, speed_kmh: 100.0}\n"
         "  B_t_100: {model: B_t, speed_kmh: 100.0}\n"
-        "  A_100_s1: {model: A, speed_kmh: 100.0, vehicle: beijing_s1}\n"
-        "  B_100_s1: {model: B, speed_kmh: 100.0, vehicle: beijing_s1}\n"
-        "  B_100_yy: {model: B, speed_kmh: 100.0, vehicle: yang_yau}\n"
-    )
-    cases = ("A_t_100", "B_t_100", "A_100_s1", "B_100_s1", "B_100_yy")
+        "  A_110_s1: {model: A, speed_kmh: 110.0, vehicle: beijing_s1}\n"
+        "  B_110_s1: {model: B, speed_kmh: 110.0, vehicle: beijing_s1}\n"
+        "  B_110_yy: {model: B, speed_kmh: 110.0, vehicle: yang_yau}\n"
+    )  # 110 km/h: a speed no sweep of the config runs (a run twice under two names is refused)
+    cases = ("A_t_100", "B_t_100", "A_110_s1", "B_110_s1", "B_110_yy")
     targets = [f"{SMOKE_RESULTS}/metrics/{c}.json" for c in cases]
     run = snakemake(workdir, "-n", *targets, *SMOKE, "train.yaml")
     assert run.returncode == 0, run.stderr
