@@ -114,9 +114,19 @@ def _validator(schema_path: str) -> jsonschema.Draft202012Validator:
     return Validator(load_schema(schema_path))
 
 
-def _errors(config: dict[str, Any], schema_path: Path | str) -> list[jsonschema.ValidationError]:
-    errors = _validator(str(schema_path)).iter_errors(config)
-    return sorted(errors, key=lambda e: list(map(str, e.absolute_path)))
+@functools.lru_cache(maxsize=4)
+def _sections_validator(schema_path: str) -> jsonschema.Draft202012Validator:
+    """The schema without its required sections: validates some sections alone."""
+    return Validator(load_schema(schema_path) | {"required": []})
+
+
+def _errors(
+    config: dict[str, Any], schema_path: Path | str, sections: bool = False
+) -> list[jsonschema.ValidationError]:
+    """Schema violations of a whole ``config``, or with ``sections`` of the sections it holds
+    (a variant's merged sections, checked without validating the rest again)."""
+    validator = (_sections_validator if sections else _validator)(str(schema_path))
+    return sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
 
 
 def schema_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) -> list[str]:
@@ -136,13 +146,8 @@ def variant_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) -
     out = []
     for where, keys in (("variants", VARIANT_SECTIONS), ("vehicles", VEHICLE_SECTIONS)):
         for name, v in config.get(where, {}).items():
-            own = [k for k in keys if isinstance(v.get(k), dict)]
-            trial = config | {k: merge(config[k], v[k]) for k in own}
-            out += [
-                _message(e, (where, name))
-                for e in _errors(trial, schema_path)
-                if e.absolute_path and e.absolute_path[0] in own
-            ]
+            own = {k: merge(config[k], v[k]) for k in keys if isinstance(v.get(k), dict)}
+            out += [_message(e, (where, name)) for e in _errors(own, schema_path, sections=True)]
     studies = [(f"{group}.{n}", s) for group in ("studies", "sweeps")
                for n, s in config.get(group, {}).items()]  # fmt: skip
     for name, spec in studies:
@@ -159,10 +164,10 @@ def variant_messages(config: dict[str, Any], schema_path: Path | str = SCHEMA) -
             continue
         for value in spec["parameter"]["values"]:
             override = parameter_variant("_", key, value)[1][section]
-            trial = config | {section: merge(config[section], override)}
+            trial = {section: merge(config[section], override)}
             out += [f"config key '{where}.values': {value!r} as {key}: "
                     + _message(e).split(": ", 1)[1]
-                    for e in _errors(trial, schema_path)
+                    for e in _errors(trial, schema_path, sections=True)
                     if list(e.absolute_path)[: len(path) + 1] == [section, *path]]  # fmt: skip
     return out
 
