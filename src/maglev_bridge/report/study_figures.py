@@ -88,16 +88,21 @@ def sweep(
     others = [k for k in keys if k != "model"]
     colours = {v: f"C{n}" for n, v in enumerate(dict.fromkeys(map(tuple, csv[others].values)))}
 
+    series = list(colours)  # the first drawn widest: a coinciding later series shows inside it
+
     def lines(column, what):
         """One line per series; colour: the series beyond the model, line style: the model,
-        hollow markers: the F-rail."""
+        hollow markers: the F-rail; widths falling with the series' order."""
         out = []
         for values, t in csv.groupby(keys, sort=False):
             if t[column].notna().any():
                 t, row = t.sort_values(x), dict(zip(keys, values, strict=True))
                 label = ", ".join([what, *(words.get(k, str)(row[k]) for k in keys)])
+                key = tuple(row[k] for k in others)
                 style = {
-                    "color": colours[tuple(row[k] for k in others)],
+                    "color": colours[key],
+                    "lw": max(0.8, 2.4 - 0.8 * series.index(key)),
+                    "zorder": 3 + 0.1 * series.index(key),
                     "ls": ("-", "--", ":", "-.")[models.index(row["model"]) % 4],
                     "marker": "o" if what == "F-rail" else ".",
                     "ms": 4,
