@@ -546,10 +546,16 @@ def vehicle_ratios(table, other, reference):
     return pd.concat(out)
 
 
+def ratio_range(ratios):
+    """'x0.98-1.02', or 'x1.07' where both ends print alike."""
+    lo, hi = f"{ratios.min():.2f}", f"{ratios.max():.2f}"
+    return f"x{lo}" if lo == hi else f"x{lo}-{hi}"
+
+
 def ratio_words(r):
     """'label x0.98-1.02 (A), ...' per metric of ``vehicle_ratios`` over the models."""
     return "; ".join(
-        f"{words[m]} " + ", ".join(f"x{g['ratio'].min():.2f}-{g['ratio'].max():.2f} ({on})"
+        f"{words[m]} " + ", ".join(f"{ratio_range(g['ratio'])} ({on})"
                                    for on, g in gm.groupby("on", sort=False) if g["ratio"].notna().any())
         for m, gm in r.groupby("metric", sort=False))
 
