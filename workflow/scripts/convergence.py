@@ -1,5 +1,9 @@
 """Snakemake adapter of rule `convergence`."""
 
+from maglev_bridge.pipeline.worker import forward
+
+forward(__file__)  # the job runs in the checkout's worker (pipeline/worker.py)
+
 from maglev_bridge.catalogue import PAPER
 from maglev_bridge.pipeline.convergence import convergence_stage
 from maglev_bridge.pipeline.provenance import job

@@ -2,6 +2,10 @@
 that params ``figure`` names) drawn from the rule's named inputs (all but ``style`` and
 ``code``) and its other params."""
 
+from maglev_bridge.pipeline.worker import forward
+
+forward(__file__)  # the job runs in the checkout's worker (pipeline/worker.py)
+
 from maglev_bridge.pipeline.figures import figure_stage
 from maglev_bridge.pipeline.provenance import declared_params, job
 

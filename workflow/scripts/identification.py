@@ -1,5 +1,9 @@
 """Snakemake adapter of rules `identification_design` and `identify`."""
 
+from maglev_bridge.pipeline.worker import forward
+
+forward(__file__)  # the job runs in the checkout's worker (pipeline/worker.py)
+
 from pathlib import Path
 
 from maglev_bridge.catalogue import PAPER

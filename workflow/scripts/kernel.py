@@ -2,6 +2,10 @@
 compiles the coupled loop; it reads the values from ``snakemake.config`` because the compiled
 code depends only on their types (the rule's params: the section names and their types)."""
 
+from maglev_bridge.pipeline.worker import forward
+
+forward(__file__)  # the job runs in the checkout's worker (pipeline/worker.py)
+
 from maglev_bridge.pipeline.provenance import job
 from maglev_bridge.pipeline.simulate import compile_stage
 

@@ -1,5 +1,9 @@
 """Snakemake adapter of rule `metrics`."""
 
+from maglev_bridge.pipeline.worker import forward
+
+forward(__file__)  # the job runs in the checkout's worker (pipeline/worker.py)
+
 from maglev_bridge.pipeline.metrics import metrics_stage
 from maglev_bridge.pipeline.provenance import job
 

@@ -1,5 +1,9 @@
 """Snakemake adapter of rule `modal_summary`."""
 
+from maglev_bridge.pipeline.worker import forward
+
+forward(__file__)  # the job runs in the checkout's worker (pipeline/worker.py)
+
 from maglev_bridge.pipeline.metrics import modal_summary_stage
 from maglev_bridge.pipeline.provenance import job
 

@@ -1,5 +1,9 @@
 """Snakemake adapter of rules `paper` and `paper_quick`."""
 
+from maglev_bridge.pipeline.worker import forward
+
+forward(__file__)  # the job runs in the checkout's worker (pipeline/worker.py)
+
 from pathlib import Path
 
 from maglev_bridge.pipeline.paper import render_paper

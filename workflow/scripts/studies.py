@@ -1,6 +1,10 @@
 """Snakemake adapter of the study rules and of rule sweep: the table of the study's kind (or
 the sweep's), then its figure."""
 
+from maglev_bridge.pipeline.worker import forward
+
+forward(__file__)  # the job runs in the checkout's worker (pipeline/worker.py)
+
 from maglev_bridge.catalogue import study_of_rule
 from maglev_bridge.pipeline.figures import figure_stage
 from maglev_bridge.pipeline.provenance import declared_params, job

@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from ..analysis import local_study, metrics
+from ..analysis import metrics
 from ..analysis.modal_facts import summary
 from ..catalogue import PAPER, PAPER_LOWPASS
 from . import io
@@ -45,6 +45,8 @@ def local_study_stage(
     json: str | Path,
 ) -> None:
     """Figs. 14-15: contributions and generalised loads of single local modes in a full run."""
+    from ..analysis import local_study  # the track's shapes: not for a run's metrics job
+
     basis, _ = io.load_npz(modal_npz)
     run, meta = io.load_npz(sim_npz)
     arrays, summary = local_study.study(

@@ -37,13 +37,14 @@ which the static correction alone leaves out (README "Modal truncation").
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import scipy.sparse.linalg as sla
 
-from .assembly import Mesh, assemble, free_dofs, reduce
 from .elements import RY, UZ
+
+if TYPE_CHECKING:  # a coupled run imports this module: no scipy.sparse at its start-up
+    from .assembly import Mesh
 
 TRUNCATIONS = ("none", "static", "augmented")
 # residual shapes kept: the magnet flexibility to 3 % of its largest (spectral norm); measured on
@@ -84,6 +85,10 @@ def static_flexibility(
     For the augmentation: ``flex_springs`` (n_springs, 2 len(load_nodes)), the stretch of every
     spring (upper minus lower node uz) under the same unit loads, and ``flex2_loaded``, the
     mass-weighted square X^T M X of the solutions X = K^-1 L [kg m^2 / N^2 = s^4 / kg]."""
+    import scipy.sparse.linalg as sla
+
+    from .assembly import assemble, free_dofs, reduce
+
     K, M = assemble(mesh)
     free = free_dofs(mesh)
     where = np.full(mesh.n_dof, -1)
