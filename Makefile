@@ -36,5 +36,5 @@ dry: $(BIN)/.installed              ## list the jobs the DAG would run, run none
 clean:                              ## remove results/ and Snakemake's records
 	rm -rf results/* .snakemake
 
-bench: $(BIN)/.installed            ## time modal extraction and one coupled run per model
+bench: $(BIN)/.installed            ## time job start-up, modal extraction and a run per model against the numpy + numba floor
 	$(BIN)/python -m maglev_bridge.pipeline.benchmark

@@ -23,6 +23,7 @@ import yaml
 from IPython.display import HTML, Markdown, display
 
 from maglev_bridge import quantities as qty
+from maglev_bridge.catalogue import PAPER
 from maglev_bridge.pipeline import io
 from maglev_bridge.report import placeholders, print_tables
 from maglev_bridge.report.registry import FIGURES
@@ -43,10 +44,10 @@ cfg = yaml.safe_load((RES / "config/resolved.yaml").read_text())  # the config t
 values = io.load_json(RES / "paper/values.json")  # derived numbers the prose quotes
 modal = io.load_json(RES / "metrics/modal.json")
 cases = cfg["paper"]["cases"]
-A = io.load_json(RES / f"metrics/{cases['A']}.json")
-B = io.load_json(RES / f"metrics/{cases['B']}.json")
+A = io.load_json(RES / f"metrics/{cases[PAPER.track]}.json")
+B = io.load_json(RES / f"metrics/{cases[PAPER.no_track]}.json")
 local = io.load_json(RES / "metrics/local_modes.json")
-_, meta_a = io.load_npz(RES / f"sim/{cases['A']}.npz")
+_, meta_a = io.load_npz(RES / f"sim/{cases[PAPER.track]}.npz")
 comparison = pd.read_csv(RES / "paper/comparison.csv")
 differences = yaml.safe_load((ROOT / "paper/differences.yaml").read_text())
 table1 = pd.read_csv(RES / "tables/table1.csv")
@@ -169,7 +170,7 @@ display(Markdown(
 # observers, and at each step a fixed-point iteration on the interaction forces.
 
 # %% tags=["remove-input"]
-bench = RES / f"benchmarks/simulate/{cfg['paper']['cases']['A']}.tsv"
+bench = RES / f"benchmarks/simulate/{cfg['paper']['cases'][PAPER.track]}.tsv"
 job = (
     f" (the whole job, reading and writing included, {pd.read_csv(bench, sep=chr(9))['s'].iloc[-1]:.1f}"
     f" s: `{bench.relative_to(ROOT)}`)"
@@ -248,7 +249,7 @@ table(shown, "Table 1. Calculation parameters of the bridge, the F-rail track, t
 
 # %% tags=["remove-input"]
 br, tr, tn, em = cfg["bridge"], cfg["track"], cfg["train"], cfg["electromagnet"]
-st = cfg["structures"][cfg["models"]["A"]["structure"]]  # the paper's bridge
+st = cfg["structures"][cfg["models"][PAPER.track]["structure"]]  # the paper's bridge
 display(Markdown(
     "### The inferred parameters that matter most\n\n"
     f"* **Span {st['spans'][0]:g} m**: the only span that yields the reported "
@@ -314,7 +315,7 @@ figure("fig09_accelerations_20hz")
 figure("fig10_accelerations_80hz")
 channel = {"bridge_acc_end_share": "bridge acceleration", "rail_acc_end_share": "F-rail "
            "acceleration", "force_end_share": "suspension force"}
-ringing = [f"{channel[k]} of {c}" for c, m in (("A", A), ("B", B)) for k in m["end_share_warnings"]]
+ringing = [f"{channel[k]} of {c}" for c, m in ((PAPER.track, A), (PAPER.no_track, B)) for k in m["end_share_warnings"]]
 display(Markdown(
     f"**Record length.** Each record ends {cfg['simulation']['free_vibration']:g} s after the "
     f"tail leaves the structure (`simulation.free_vibration`), and the spectra treat it as a "
@@ -422,8 +423,8 @@ if "identified" in ident_cmp:
 studies_dir = RES / "studies"
 if have("studies/speed_sweep.csv"):
     sweep = pd.read_csv(studies_dir / "speed_sweep.csv")
-    a = sweep[sweep["model"] == "A"].set_index("speed_kmh")
-    b = sweep[sweep["model"] == "B"].set_index("speed_kmh")
+    a = sweep[sweep["model"] == PAPER.track].set_index("speed_kmh")
+    b = sweep[sweep["model"] == PAPER.no_track].set_index("speed_kmh")
     sv = values["speed_sweep"]
     worst, near = sv["worst_speed_kmh"], sv["nearest_resonance"]
     display(Markdown(
@@ -447,8 +448,8 @@ if have("studies/irregularity.csv"):
     display(Markdown(
         f"**Random guideway irregularity** (FRA vertical-profile PSD, class 6, wavelengths 1-80 m, "
         f"{rough.ngroups and int(rough.size().iloc[0])} seeds per model). The suspension force "
-        f"fluctuates {rough['force_std'].mean()['A'] / smooth.loc['A', 'force_std']:.1f}x (A) and "
-        f"{rough['force_std'].mean()['B'] / smooth.loc['B', 'force_std']:.1f}x (B) more than on the "
+        f"fluctuates {rough['force_std'].mean()[PAPER.track] / smooth.loc[PAPER.track, 'force_std']:.1f}x (A) and "
+        f"{rough['force_std'].mean()[PAPER.no_track] / smooth.loc[PAPER.no_track, 'force_std']:.1f}x (B) more than on the "
         "smooth guideway, while the bridge's deflection and accelerations change by a few per "
         "cent: the levitation control tracks the long waves, and the short waves are filtered by "
         "the magnet length."))
@@ -749,8 +750,8 @@ if have("uq/bands.csv"):
         eb = {m: io.load_json(RES / f"metrics/{c}.json") for m, c in euler.items()}
         tm = {m: io.load_json(RES / f"metrics/{c}.json") for m, c in cfg["paper"]["cases"].items()}
         moves = [(w, eb[m][k] / tm[m][k] - 1) for w, m, k in (
-            ("bridge 80 Hz, A", "A", "bridge_acc80_max"), ("F-rail 80 Hz", "A", "rail_acc80_max"),
-            ("bridge 80 Hz, B", "B", "bridge_acc80_max"), ("deflection, A", "A", "bridge_defl_max"))]
+            ("bridge 80 Hz, A", PAPER.track, "bridge_acc80_max"), ("F-rail 80 Hz", PAPER.track, "rail_acc80_max"),
+            ("bridge 80 Hz, B", PAPER.no_track, "bridge_acc80_max"), ("deflection, A", PAPER.track, "bridge_defl_max"))]
         display(Markdown(
             "The Euler-Bernoulli limit itself (cases " + ", ".join(
                 f"`{c}`" for c in euler.values()) + ", default set, `metrics/`) against "

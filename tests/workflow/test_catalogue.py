@@ -1,6 +1,6 @@
 """The catalogue (``maglev_bridge.catalogue``) names what the project builds once: no model name
-is typed anywhere else in src/ or workflow/, and the schema, the cases, the study rules and the
-figures derive their studies from it."""
+(alone or in a results path) is typed anywhere else in src/, workflow/ or paper/, and the
+schema, the cases, the study rules and the figures derive their studies from it."""
 
 import ast
 import re
@@ -24,6 +24,15 @@ NOT_A_MODEL = {
 }
 
 
+# a model named in a results path: modal/A.npz, tables/modes_B.csv, sim/A_100.npz
+MODEL_PART = re.compile(rf"(?:^|[/_])(?:{'|'.join(sorted(MODEL_NAMES))})(?:[._/]|$)")
+
+
+def model_path(text: str) -> bool:
+    """Whether ``text`` is a path (it has a / or a .) with a model name as one of its parts."""
+    return ("/" in text or "." in text) and MODEL_PART.search(text) is not None
+
+
 def python_literals(path: Path, root: Path) -> list[str]:
     """'file:line' of every string constant equal to a model name, outside NOT_A_MODEL."""
     rel = path.relative_to(root).as_posix()
@@ -36,7 +45,8 @@ def python_literals(path: Path, root: Path) -> list[str]:
     lines = {
         node.lineno
         for node in ast.walk(tree)
-        if isinstance(node, ast.Constant) and node.value in MODEL_NAMES
+        if isinstance(node, ast.Constant) and isinstance(node.value, str)
+        and (node.value in MODEL_NAMES or model_path(node.value))
         and not any(node.lineno in r for r in skipped)
     }  # fmt: skip
     return [f"{rel}:{n}" for n in sorted(lines)]
@@ -46,9 +56,15 @@ def snakemake_literals(path: Path, root: Path) -> list[str]:
     """'file:line' of every quoted model name outside comments in a Snakemake file."""
     names = "|".join(sorted(MODEL_NAMES))
     pattern = re.compile(rf"""["']({names})["']""")
+    quoted = re.compile(r"""["']([^"']*)["']""")
     lines = path.read_text().splitlines()
     rel = path.relative_to(root).as_posix()
-    return [f"{rel}:{i}" for i, line in enumerate(lines, 1) if pattern.search(line.split("#")[0])]
+    return [
+        f"{rel}:{i}"
+        for i, line in enumerate(lines, 1)
+        if pattern.search(code := line.split("#")[0])
+        or any(model_path(q) for q in quoted.findall(code))
+    ]
 
 
 def model_literals(root: Path) -> list[str]:
@@ -56,6 +72,8 @@ def model_literals(root: Path) -> list[str]:
     for path in sorted((root / "src").rglob("*.py")):
         if path.name != "catalogue.py":
             found += python_literals(path, root)
+    for path in sorted((root / "paper").rglob("*.py")):
+        found += python_literals(path, root)
     for path in sorted((root / "workflow").rglob("*")):
         if path.suffix == ".py":
             found += python_literals(path, root)
@@ -72,11 +90,17 @@ def test_a_typed_model_name_is_found(tmp_path):
     (tmp_path / "src/maglev_bridge/report").mkdir(parents=True)
     (tmp_path / "workflow/rules").mkdir(parents=True)
     (tmp_path / "src/maglev_bridge/report/x.py").write_text('M = {"A": 1}\n# "B" in a comment\n')
-    (tmp_path / "workflow/rules/x.smk").write_text('x = case_sim("B")  # "A"\n')
+    (tmp_path / "workflow/rules/x.smk").write_text(
+        'x = case_sim("B")  # "A"\ny = res("modal/A.npz")\nz = res("tables/modes_{model}.csv")\n'
+    )
+    (tmp_path / "paper").mkdir()
+    (tmp_path / "paper/p.py").write_text('t = "results/tables/modes_B.csv"\nu = "AB/x"\n')
     (tmp_path / "Snakefile").write_text("# nothing\n")
     assert model_literals(tmp_path) == [
         "src/maglev_bridge/report/x.py:1",
+        "paper/p.py:1",
         "workflow/rules/x.smk:1",
+        "workflow/rules/x.smk:2",
     ]
 
 

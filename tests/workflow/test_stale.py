@@ -29,15 +29,16 @@ TARGETS = [  # the smoke targets, Table 1, two figures, and a job below the comp
 
 
 @pytest.fixture(scope="module")
-def built(tmp_path_factory):
-    """A complete smoke run of TARGETS in a workdir with its own copy of the code."""
+def built(smoke_run, tmp_path_factory):
+    """A complete smoke run of TARGETS in a workdir with its own copy of the code: the
+    session's smoke run copied (results, Snakemake's records; its code links replaced by
+    copies, mtimes kept), then the targets it lacks."""
     workdir = tmp_path_factory.mktemp("stale") / "work"
-    workdir.mkdir()
-    shutil.copy(ROOT / "Snakefile", workdir / "Snakefile")
+    shutil.copytree(smoke_run, workdir, symlinks=True)
     ignore = shutil.ignore_patterns("__pycache__", "*.egg-info")
     for name in ("src", "workflow"):
+        (workdir / name).unlink()
         shutil.copytree(ROOT / name, workdir / name, ignore=ignore)  # copy2: mtimes kept
-    (workdir / "paper").symlink_to(ROOT / "paper")
     run = snakemake_in(workdir, *TARGETS, *SMOKE)
     assert run.returncode == 0, run.stderr[-3000:]
     return workdir

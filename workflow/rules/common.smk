@@ -64,6 +64,12 @@ def basis(model):
     """The modal basis file a model variant runs on (``cases.basis_names``)."""
     return res(f"modal/{BASES[model]}.npz")
 
+
+def paper_bases(prefix=""):
+    """The bases of the paper's two models as named inputs, ``{prefix}a`` with the F-rail and
+    ``{prefix}b`` without (the names from ``catalogue.PAPER``)."""
+    return {f"{prefix}{model.lower()}": basis(model) for model in PAPER}
+
 TRACK_ROWS = track_parameter_rows(config, VARIANTS) if "track_parameters" in config.get(
     "studies", {}) else []
 CASES = list(CASE_TABLE)

@@ -18,8 +18,8 @@ def identified_sims():
 
 
 FIGURE_RULES = {  # name -> (inputs, params)
-    "fig05": ({"npz_a": res("modal/A.npz"), "npz_b": res("modal/B.npz")}, {}),
-    "fig06": ({"npz_a": res("modal/A.npz"), "reported": REPORTED},
+    "fig05": (paper_bases("npz_"), {}),
+    "fig06": ({"npz_a": basis(PAPER.track), "reported": REPORTED},
               {"f_max": config["modal"]["fig06_f_max"],
                "wavelengths": config["modal"]["fig13_wavelengths"]}),
     "fig07": (SIMS, {}),
@@ -28,7 +28,7 @@ FIGURE_RULES = {  # name -> (inputs, params)
     "fig10": (SIMS, {"cutoff": HIGH, "log_spectrum": True, **SPECTRA}),
     "fig11": (SIMS, {}),
     "fig12": (SIMS | {"reported": REPORTED}, FORCE_SPECTRA | SPECTRA),
-    "fig13": ({"npz_a": res("modal/A.npz")},
+    "fig13": ({"npz_a": basis(PAPER.track)},
               {"wavelengths": config["modal"]["fig13_wavelengths"]}),
     "fig14": (LOCAL | {"sim_a": LOCAL_SIM}, {"wavelengths": config["paper"]["fig14_wavelengths"]}),
     "fig15": (LOCAL | {"sim_a": LOCAL_SIM}, {}),

@@ -24,8 +24,7 @@ rule identification_design:
     message:
         "Identification design, batch {wildcards.batch}"
     input:
-        a=res("modal/A.npz"),
-        b=res("modal/B.npz"),
+        **paper_bases(),
         reported="paper/reported.yaml",
         kernel=KERNEL,
         code=code("identification"),
@@ -52,8 +51,7 @@ rule identify:
     message:
         "Identification: best design point, Nelder-Mead refinement"
     input:
-        a=res("modal/A.npz"),
-        b=res("modal/B.npz"),
+        **paper_bases(),
         reported="paper/reported.yaml",
         design=expand(res("identification/design/{batch}.csv"),
                       batch=range(IDENT.get("batches", 1))),
@@ -84,8 +82,7 @@ rule identify:
 # The time-step / mode-count convergence study behind simulation.dt, default and identified sets.
 rule convergence:
     input:
-        a=res("modal/A.npz"),
-        b=res("modal/B.npz"),
+        **paper_bases(),
         kernel=KERNEL,
         code=code("convergence"),
     output:

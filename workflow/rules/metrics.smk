@@ -20,8 +20,7 @@ rule metrics:
 
 rule modal_summary:
     input:
-        a=res("modal/A.npz"),
-        b=res("modal/B.npz"),
+        **paper_bases(),
         code=code("modal_summary"),
     output:
         json=res("metrics/modal.json"),
@@ -39,7 +38,7 @@ rule modal_summary:
 # Figs. 14-15: what the 7.2, 6.0 and 4.2 m local modes contribute to the full model-A run.
 rule local_study:
     input:
-        modal=res("modal/A.npz"),
+        modal=basis(PAPER.track),
         sim=res(f"sim/{config['paper']['local_study_case']}.npz"),
         code=code("local_study"),
     output:

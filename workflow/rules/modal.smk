@@ -30,8 +30,7 @@ rule modal:
 # Table 2: three lowest overall modes of A and B, six local F-rail modes of A.
 rule table2:
     input:
-        a=res("modal/A.npz"),
-        b=res("modal/B.npz"),
+        **paper_bases(),
         code=code("table2"),
     output:
         csv=res("tables/table2.csv"),

@@ -12,8 +12,7 @@ rule uq_batch:
     message:
         "UQ batch {wildcards.batch}"
     input:
-        a=res("modal/A.npz"),
-        b=res("modal/B.npz"),
+        **paper_bases(),
         kernel=KERNEL,
         code=code("uq"),
     output:

@@ -168,6 +168,34 @@ def _preload(script: str, done: set[str]) -> None:
                 pass
 
 
+def _load_compiled(seen: dict[str, int]) -> None:
+    """Load into the worker every compiled overload in numba's cache of the package's loaded
+    functions whose index changed since ``seen`` (path -> mtime), so that a child starts
+    with the coupled loop in memory instead of loading it (0.3 s a run). Only entries compiled
+    for this CPU (numba's magic tuple) are loaded: nothing is compiled here."""
+    from numba.core.caching import FunctionCache
+    from numba.core.registry import CPUDispatcher
+
+    for name, module in list(sys.modules.items()):
+        if not name.startswith("maglev_bridge.") or module is None:
+            continue
+        for f in list(vars(module).values()):
+            if not (isinstance(f, CPUDispatcher) and isinstance(f._cache, FunctionCache)):
+                continue
+            index = f._cache._cache_file
+            try:
+                mtime = os.stat(index._index_path).st_mtime_ns
+            except OSError:
+                continue
+            if seen.get(index._index_path) == mtime:
+                continue
+            seen[index._index_path] = mtime
+            magic = f.targetctx.codegen().magic_tuple()
+            for key in index._load_index():
+                if key[1] == magic and key[0] not in f.overloads:
+                    f.compile(key[0])
+
+
 def _child(request: dict, fds: list[int]) -> None:
     """The forked child: become the job's process and run its script (never returns)."""
     status = 1
@@ -217,6 +245,7 @@ def serve(key: str) -> None:
     sel.register(listener, selectors.EVENT_READ, "accept")
     jobs: dict[int, tuple[socket.socket, int]] = {}  # pidfd -> (client, pid)
     preloaded: set[str] = set()
+    compiled: dict[str, int] = {}  # numba cache index -> mtime loaded
     idle, idle_since = float(os.environ.get("MAGLEV_WORKER_IDLE", IDLE)), time.monotonic()
     while True:
         if not jobs and time.monotonic() - idle_since > idle:
@@ -225,7 +254,7 @@ def serve(key: str) -> None:
             what = selected.data
             if what == "accept":
                 conn, _ = listener.accept()
-                started = _start(conn, preloaded, listener, jobs, sel)
+                started = _start(conn, preloaded, compiled, listener, jobs, sel)
                 if not started:
                     conn.close()
             elif what[0] == "done":
@@ -266,7 +295,7 @@ def _kill(pid: int) -> None:
             continue
 
 
-def _start(conn, preloaded, listener, jobs, sel) -> bool:
+def _start(conn, preloaded, compiled, listener, jobs, sel) -> bool:
     conn.settimeout(10.0)
     try:
         head, fds, _, _ = socket.recv_fds(conn, STATUS.size, 3)
@@ -279,6 +308,11 @@ def _start(conn, preloaded, listener, jobs, sel) -> bool:
         return False
     request = pickle.loads(body)
     _preload(request["script"], preloaded)
+    if "numba" in sys.modules:
+        try:
+            _load_compiled(compiled)
+        except Exception:  # noqa: BLE001 - a child loads what it needs itself
+            pass
     sys.stdout.flush()
     sys.stderr.flush()
     pid = os.fork()
