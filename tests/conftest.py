@@ -11,8 +11,8 @@ import pandas as pd
 import pytest
 
 from maglev_bridge.analysis.compare import UNIT_SCALE
-from maglev_bridge.pipeline import config as cfg
 from maglev_bridge.pipeline import io
+from maglev_bridge.pipeline import validate as validation
 from maglev_bridge.structure.bridge import model_basis
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,7 +40,7 @@ def slurm_cluster():
 
 @pytest.fixture(scope="session")
 def config():
-    return cfg.load(CONFIG)
+    return validation.load(CONFIG)
 
 
 REPORTED = io.reported_rows(ROOT / "paper" / "reported.yaml")  # the paper's values, typed once

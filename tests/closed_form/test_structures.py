@@ -142,7 +142,7 @@ def test_the_readme_example_is_a_two_span_continuous_girder(config):
 
     from conftest import ROOT
     from maglev_bridge.pipeline.cases import merge
-    from maglev_bridge.pipeline.config import validate
+    from maglev_bridge.pipeline.validate import validate
 
     path = ROOT / "workflow/config/examples/continuous_girder.yaml"
     assert path.read_text() in (ROOT / "README.md").read_text()

@@ -7,6 +7,7 @@ import pytest
 
 from conftest import REPORTED
 from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline import validate as validation
 from maglev_bridge.structure.assembly import assemble
 from maglev_bridge.structure.bridge import build_mesh
 
@@ -59,7 +60,7 @@ def test_bad_config_names_the_key(config, path, value, expected):
         node = node[key]
     node[path[-1]] = value
     with pytest.raises(cfg.ConfigError) as err:
-        cfg.validate(bad)
+        validation.validate(bad)
     assert expected in str(err.value)
 
 
@@ -68,7 +69,7 @@ def test_missing_and_unknown_keys_are_named(config):
     del bad["modal"]["f_max"]
     bad["track"]["k_suport"] = 1.0
     with pytest.raises(cfg.ConfigError) as err:
-        cfg.validate(bad)
+        validation.validate(bad)
     assert "config key 'modal.f_max' is missing" in str(err.value)
     assert "k_suport" in str(err.value)
 

@@ -368,7 +368,7 @@ def test_vehicle_layouts_at_their_edges(config):
     """One moving force (``count`` left at 1) is a single point at the nose, of zero length;
     two contacts exactly ``simulation.shape_step`` apart are accepted (the refusal starts
     below the step, ``test_guards``)."""
-    from maglev_bridge.pipeline import config as cfg
+    from maglev_bridge.pipeline import validate as validation
     from maglev_bridge.vehicle.registry import moving_force
 
     train, law = moving_force({"force": 1e5})
@@ -376,7 +376,7 @@ def test_vehicle_layouts_at_their_edges(config):
     step = config["simulation"]["shape_step"]
     car = {"type": "sprung_mass", "mass": 5750.0, "stiffness": 1.0e6, "damping": 0.0,
            "axle_spacing": step, "pitch_inertia": 1000.0}  # fmt: skip
-    cfg.validate(config | {"vehicles": config["vehicles"] | {"car": car}})
+    validation.validate(config | {"vehicles": config["vehicles"] | {"car": car}})
 
 
 def direct_fe_sprung_mass(mesh, damping, vehicle, x_of_t, dt, n_steps, line="rail_0"):

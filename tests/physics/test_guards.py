@@ -16,6 +16,7 @@ from maglev_bridge.interaction import timestep
 from maglev_bridge.interaction.newmark import Newmark, integrate
 from maglev_bridge.pipeline import config as cfg
 from maglev_bridge.pipeline import guards, io
+from maglev_bridge.pipeline import validate as validation
 from maglev_bridge.pipeline.cases import case_sections, expand, merge
 from maglev_bridge.structure import modes
 
@@ -49,7 +50,7 @@ def test_period_error_rule_is_what_newmark_does():
 
 @pytest.fixture(scope="module")
 def base():
-    return cfg.load(ROOT / "workflow/config/config.yaml")
+    return validation.load(ROOT / "workflow/config/config.yaml")
 
 
 BAD = {
@@ -407,7 +408,7 @@ BAD = {
 def test_bad_config_is_refused_naming_the_key(base, name):
     text, message = BAD[name]
     with pytest.raises(cfg.ConfigError) as err:
-        cfg.validate(merge(base, yaml.safe_load(text)))
+        validation.validate(merge(base, yaml.safe_load(text)))
     assert message in str(err.value)
 
 
@@ -415,7 +416,7 @@ def test_the_message_a_user_needs_comes_first(base):
     """A coarse dt is refused for the runs first, then for the identification's observer range
     that it also cuts (12 lines the user did not edit)."""
     with pytest.raises(cfg.ConfigError) as err:
-        cfg.validate(merge(base, {"simulation": {"dt": 0.002}}))
+        validation.validate(merge(base, {"simulation": {"dt": 0.002}}))
     lines = str(err.value).splitlines()
     assert lines[1].strip().startswith("config key 'simulation.dt'")
     assert any("identification.unknowns" in line for line in lines[2:])
@@ -441,7 +442,7 @@ def test_a_fine_structure_passes(base):
             """
         ),
     )
-    cfg.validate(good)
+    validation.validate(good)
 
 
 def test_history_size_is_the_runs_arrays(config, bases):
@@ -489,8 +490,9 @@ SLOW_RUN = """
 import sys, yaml
 from maglev_bridge.pipeline import cases as studies
 from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline import validate as validation
 from maglev_bridge.pipeline.simulate import simulate_stage
-c = cfg.load(sys.argv[1])
+c = validation.load(sys.argv[1])
 variants, _ = studies.expand(c)
 case = {"model": "B", "speed_kmh": 20.0}
 sections = studies.case_sections(c, variants, case)
@@ -637,9 +639,10 @@ def test_result_files_fail_with_path_and_rule(tmp_path, monkeypatch):
 MODAL_PEAK = """
 import json, sys
 from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline import validate as validation
 from maglev_bridge.pipeline.cases import expand, merge, modal_sections
 from maglev_bridge.pipeline.modal import modal_stage
-c = merge(cfg.load(sys.argv[1]), json.loads(sys.argv[2]))
+c = merge(validation.load(sys.argv[1]), json.loads(sys.argv[2]))
 variants, _ = expand(c)
 modal = {k: c["modal"][k] for k in ("f_max", "local_energy_share")}
 modal_stage(modal_sections(c, variants, sys.argv[3]), modal, sys.argv[3], sys.argv[4], sys.argv[5])
@@ -681,7 +684,7 @@ def test_a_mesh_the_machine_cannot_extract_is_refused_naming_its_key(base, monke
     monkeypatch.setattr(guards, "machine_memory_mb", lambda: 1000)
     fine = merge(base, {"structures": {"twin_box_25": {"girder_dx": 0.02}}})
     with pytest.raises(cfg.ConfigError) as err:
-        cfg.validate(fine)
+        validation.validate(fine)
     lines = [line for line in str(err.value).splitlines() if "modal extraction" in line]
     assert lines and all("'structures.twin_box_25.girder_dx' (model B" in x for x in lines)
     assert "above this machine's 1.0 GB" in lines[0]

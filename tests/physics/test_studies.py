@@ -68,7 +68,8 @@ def test_spacing_off_the_girder_mesh_is_refused(config):
 
 
 def test_unknown_study_model_is_refused(config):
-    from maglev_bridge.pipeline.config import ConfigError, validate
+    from maglev_bridge.pipeline.config import ConfigError
+    from maglev_bridge.pipeline.validate import validate
 
     bad = copy.deepcopy(config)
     bad["studies"]["speed_sweep"]["models"] = ["C"]
@@ -116,7 +117,8 @@ def test_resonance_speeds():
 
 
 def test_user_variants_join_the_expansion_and_are_validated(config):
-    from maglev_bridge.pipeline.config import ConfigError, validate
+    from maglev_bridge.pipeline.config import ConfigError
+    from maglev_bridge.pipeline.validate import validate
 
     cfg = copy.deepcopy(config)
     cfg["variants"]["A_z3"] = {"base": "A", "bridge": {"damping": {"zeta": 0.03}}}

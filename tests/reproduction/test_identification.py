@@ -14,6 +14,7 @@ import yaml
 from maglev_bridge.analysis import identification as ident
 from maglev_bridge.analysis import uq
 from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline import validate as validation
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -99,18 +100,18 @@ def test_bad_identification_input_is_refused_naming_the_key(config, edit, messag
     name, field, value = edit
     bad["identification"]["unknowns"][name][field] = value
     with pytest.raises(cfg.ConfigError, match=message.replace("(", r"\(")):
-        cfg.validate(bad)
+        validation.validate(bad)
 
 
 def test_unknown_parameter_name_is_refused(config):
     bad = copy.deepcopy(config)
     bad["identification"]["identified"]["rail_pad"] = 1.0
     with pytest.raises(cfg.ConfigError, match="identification.identified.rail_pad': not an"):
-        cfg.validate(bad)
+        validation.validate(bad)
     bad = copy.deepcopy(config)
     bad["identification"]["fit"] = ["bridge_acc80_A", "bridge_acc81_A"]
     with pytest.raises(cfg.ConfigError, match="'bridge_acc81_A' is not a reported id"):
-        cfg.validate(bad)
+        validation.validate(bad)
 
 
 def test_uq_design_runs_the_same_sobol_points_in_every_scenario(spec):

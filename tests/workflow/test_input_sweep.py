@@ -1,7 +1,7 @@
 """Every leaf of the smoke config mutated (negative, zero, a million times larger, 1e30, NaN,
 +-inf, null, an integer as a float, a word, a list emptied or reversed), one at a time, and
 validated as the DAG validates it
-(``config.validate``): no mutation may crash, and a refusal's first message names the mutated
+(``validate.validate``): no mutation may crash, and a refusal's first message names the mutated
 key or a parent of it. Every accepted mutation is then dry-run by Snakemake (``snakemake -n``
 of rule all), batched: the mutations of distinct leaves in one config, a failing batch split
 in halves down to the mutation that fails. About a minute for ~1100 mutations, and the dry
@@ -16,6 +16,7 @@ import yaml
 
 from conftest import scratch, snakemake_in
 from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline import validate as validation
 from maglev_bridge.pipeline.cases import merge
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -79,7 +80,7 @@ def sweep(config: dict[str, Any]):
     for path, value in list(leaves(config)):
         for m in mutations(value):
             try:
-                cfg.validate(mutated(config, path, m))
+                validation.validate(mutated(config, path, m))
                 yield path, m, None
             except cfg.ConfigError as e:
                 yield path, m, str(e).splitlines()[1].strip()
@@ -116,7 +117,7 @@ def batches(base: dict[str, Any], accepted: list[tuple[tuple, Any]]) -> list[lis
             if any(p[: len(path)] == path or path[: len(p)] == p for p, _ in g):
                 continue
             try:
-                cfg.validate(combined(base, [*g, (path, value)]))
+                validation.validate(combined(base, [*g, (path, value)]))
             except cfg.ConfigError:
                 continue
             g.append((path, value))

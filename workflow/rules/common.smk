@@ -30,7 +30,7 @@ from maglev_bridge.pipeline.cases import basis_names, variant_model
 from maglev_bridge.pipeline.cases import variant_sections
 from maglev_bridge.pipeline.cases import study_cases as _study_cases, track_parameter_rows
 from maglev_bridge.pipeline.cases import composite_rows, sweep_table_axes
-from maglev_bridge.pipeline.config import validate as validate_config
+from maglev_bridge.pipeline.validate import validate as validate_config
 from maglev_bridge.pipeline.folders import results_folder
 from maglev_bridge.pipeline.guards import modal_memory_mb, run_size
 from maglev_bridge.structure.residual import run_modal

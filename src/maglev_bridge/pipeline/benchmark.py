@@ -26,7 +26,7 @@ from pathlib import Path
 from ..catalogue import PAPER
 from ..interaction.runner import run_case, run_sections
 from ..structure.bridge import model_basis
-from . import config as cfg
+from . import validate as validation
 
 ROOT = Path(__file__).resolve().parents[3]
 CONFIG = ROOT / "workflow" / "config" / "config.yaml"
@@ -89,7 +89,7 @@ def main(argv: list[str] | None = None) -> None:
         python([str(script)], env)  # the worker's start and the job's imports, once
         row("a run's job, through the worker", best_of(args.repeat, partial(
             python, [str(script)], env))[0])  # fmt: skip
-    c = cfg.load(args.config)
+    c = validation.load(args.config)
     sections = run_sections(c)
     for model in PAPER:
         modal = c["modal"]

@@ -80,7 +80,7 @@ def resolved_config(configs: list[str], sets: list[str]) -> dict[str, Any]:
     """The default config, each ``--config`` file merged over it in order (as Snakemake's
     ``--configfile``), then each ``--set``; validated as the DAG validates it."""
     from .cases import merge
-    from .config import validate
+    from .validate import validate
 
     config = _yaml(CONFIG)
     for path in configs:

@@ -1,5 +1,5 @@
 """Refusals that need the physics, run on every expanded variant and case when the config is
-validated (``config.validate``), before any job: the geometry of every structure and its
+validated (``validate.validate``), before any job: the geometry of every structure and its
 F-rail, train gains,
 duplicates, the time step and the memory of each run (``timestep``). Each message names the
 config key a user edits.
