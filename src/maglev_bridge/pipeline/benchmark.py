@@ -6,8 +6,8 @@ process tree, so the same machine, load and disk cache). Each row is a best-of w
 its ratio to the floor, which another machine can compare: a job's start-up in its own process
 and through the worker (``pipeline.worker``), the coupled run's import, the modal extraction
 and the coupled run per model (after a warm-up run that loads the compiled kernel), and, when a
-DAG has run, its phases from the benchmark files under ``results/benchmarks`` (wall seconds
-summed per rule).
+DAG has run, its phases from the benchmark files under ``results/benchmarks`` of the working
+directory (wall seconds summed per rule).
 """
 
 from __future__ import annotations
@@ -28,8 +28,7 @@ from ..interaction.runner import run_case, run_sections
 from ..structure.bridge import model_basis
 from . import validate as validation
 
-ROOT = Path(__file__).resolve().parents[3]
-CONFIG = ROOT / "workflow" / "config" / "config.yaml"
+CONFIG = Path(__file__).resolve().parents[3] / "workflow" / "config" / "config.yaml"
 # a job that imports what the simulate and metrics jobs import, started as Snakemake starts one
 JOB = """\
 from maglev_bridge.pipeline.worker import forward
@@ -69,17 +68,20 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--config", default=str(CONFIG))
     parser.add_argument("--repeat", type=int, default=5)
-    parser.add_argument("--benchmarks", default=str(ROOT / "results" / "benchmarks"))
+    parser.add_argument("--benchmarks", default="results/benchmarks")
     args = parser.parse_args(argv)
-    floor, _ = best_of(args.repeat, partial(python, ["-c", "import numpy, numba"]))
+    floor, simulate = float("inf"), float("inf")
+    for _ in range(args.repeat):  # alternating: the floor and the import see the same load
+        floor = min(floor, best_of(1, partial(python, ["-c", "import numpy, numba"]))[0])
+        simulate = min(simulate, best_of(1, partial(
+            python, ["-c", "import maglev_bridge.pipeline.simulate"]))[0])  # fmt: skip
     print(f"{'stage':<34}{'best [s]':>10}{'x floor':>9}{'steps/s':>10}")
 
     def row(stage: str, seconds: float, steps: str = "") -> None:
         print(f"{stage:<34}{seconds:>10.3f}{seconds / floor:>9.2f}{steps:>10}")
 
     row("floor: import numpy, numba", floor)
-    row("import pipeline.simulate", best_of(args.repeat, partial(
-        python, ["-c", "import maglev_bridge.pipeline.simulate"]))[0])  # fmt: skip
+    row("import pipeline.simulate", simulate)
     with tempfile.TemporaryDirectory() as tmp:
         script = Path(tmp) / "job.py"
         script.write_text(JOB)
