@@ -88,8 +88,9 @@ def test_closure_holds_every_module_an_adapter_loads(script):
 def test_every_module_is_in_some_rules_code_input():
     """Every module under src/ is in the import closure of an adapter, of a figure's registry
     modules or of the paper's notebook, so a change to any of them reruns what runs it: none
-    escapes provenance but the command-line tools no rule runs and the benchmark contracts'
-    runner, which the test suite runs (tests/physics/test_contracts.py)."""
+    escapes provenance but the command-line tools no rule runs, the validation the Snakefile
+    runs before any job (validate, guards: they refuse a config, they make no result) and the
+    benchmark contracts' runner, which the test suite runs (tests/physics/test_contracts.py)."""
     from maglev_bridge.report.registry import FIGURES
 
     roots = [*SCRIPTS.glob("*.py"), ROOT / "paper/paper.py"]
@@ -97,7 +98,7 @@ def test_every_module_is_in_some_rules_code_input():
     covered = {p.resolve() for r in roots for p in (r, *prov.closure(r, SRC))}
     tools = {  # python -m ... or the maglev-bridge command line, not a rule
         "pipeline/benchmark.py", "pipeline/diff.py", "pipeline/cli.py", "pipeline/export.py",
-        "__main__.py", "analysis/contracts.py",
+        "__main__.py", "analysis/contracts.py", "pipeline/validate.py", "pipeline/guards.py",
     }  # fmt: skip
     modules = {p.relative_to(SRC / "maglev_bridge").as_posix(): p.resolve()
                for p in (SRC / "maglev_bridge").rglob("*.py")}  # fmt: skip
