@@ -297,14 +297,15 @@ def _kill(pid: int) -> None:
 
 def _start(conn, preloaded, compiled, listener, jobs, sel) -> bool:
     conn.settimeout(10.0)
+    fds: list[int] = []
     try:
         head, fds, _, _ = socket.recv_fds(conn, STATUS.size, 3)
-        if len(head) < STATUS.size or len(fds) != 3:
-            return False
-        body = _read(conn, STATUS.unpack(head)[0])
+        body = _read(conn, STATUS.unpack(head)[0]) if len(head) == STATUS.size else None
     except OSError:
-        return False
-    if body is None:
+        body = None
+    if body is None or len(fds) != 3:  # a broken request: its descriptors are not kept
+        for fd in fds:
+            os.close(fd)
         return False
     request = pickle.loads(body)
     _preload(request["script"], preloaded)
