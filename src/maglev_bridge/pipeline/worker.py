@@ -171,7 +171,7 @@ def _preload(script: str, done: set[str]) -> None:
 def _load_compiled(seen: dict[str, int]) -> None:
     """Load into the worker every compiled overload in numba's cache of the package's loaded
     functions whose index changed since ``seen`` (path -> mtime), so that a child starts
-    with the coupled loop in memory instead of loading it (0.3 s a run). Only entries compiled
+    with the coupled loop in memory instead of loading it itself. Only entries compiled
     for this CPU (numba's magic tuple) are loaded: nothing is compiled here."""
     from numba.core.caching import FunctionCache
     from numba.core.registry import CPUDispatcher
