@@ -14,6 +14,7 @@ import yaml
 from maglev_bridge.analysis import identification as ident
 from maglev_bridge.analysis import uq
 from maglev_bridge.pipeline import config as cfg
+from maglev_bridge.pipeline import io
 from maglev_bridge.pipeline import validate as validation
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -56,6 +57,36 @@ def test_misfit_is_one_per_row_at_the_tolerance_edge():
     )
     assert ident.misfit({"stable": 1, "x": 2.0}, reported, ["x"]) == 0.0
     assert ident.misfit({"stable": 0}, reported, ["x"]) == np.inf
+
+
+class _AnyMetric(dict):
+    """A run's metrics where every key is 1.0: what a measure reads, not what it finds."""
+
+    def __missing__(self, key):
+        return 1.0
+
+
+@pytest.mark.parametrize(
+    "rows, models",
+    [
+        (["bridge_acc80_A", "rail_acc80_A"], ("A",)),  # the paper's fit rows
+        (["bridge_acc80_B"], ("B",)),
+        (["bridge_acc80_A", "bridge_acc80_B"], ("A", "B")),
+        (["acc_orders"], ("A", "B")),  # a relation between the two runs
+        ([], ("A",)),  # nothing to read: the first model, not none
+    ],
+)
+def test_the_refinement_runs_the_fewest_models_its_rows_read(rows, models):
+    runs = {"prominence": 3.0, "A": _AnyMetric(), "B": _AnyMetric()}
+    assert ident.models_read(runs, rows) == models
+    some = {"prominence": 3.0} | {m: runs[m] for m in models}
+    assert set(rows) <= set(ident.values(some))
+
+
+def test_a_fit_row_no_run_gives_is_refused_naming_it():
+    runs = {"prominence": 3.0, "A": _AnyMetric(), "B": _AnyMetric()}
+    with pytest.raises(ValueError, match=r"identification.fit.*f1_model_A"):
+        ident.models_read(runs, ["bridge_acc80_A", "f1_model_A"])  # needs the modal summary
 
 
 def test_refine_finds_a_bounded_minimum(spec):
@@ -193,6 +224,20 @@ def test_config_identified_set_is_what_the_dag_identified(config):
     ours = config["identification"]["identified"]
     assert set(found) == set(ours)
     assert ident.identified_mismatch(ours, found, config["identification"]["unknowns"]) == []
+
+
+@pytest.mark.workflow
+def test_the_refinement_ran_only_the_models_of_its_objective(config):
+    """The fit rows are model A's: the refinement's evaluations hold A's rows and none of B's,
+    and its objective's rows are those, while the identified set is still validated on both."""
+    out = yaml.safe_load((ROOT / "results/identification/identified.yaml").read_text())
+    assert out["objective_models"] == ["A"]
+    refined = pd.read_csv(ROOT / "results/identification/refinement.csv")
+    reported = set(io.reported_rows(ROOT / "paper/reported.yaml"))
+    assert set(refined.columns) & reported == set(out["objective_rows"])
+    assert [c for c in refined.columns if c.endswith("_B")] == []
+    assert set(config["identification"]["fit"]) < set(out["objective_rows"])
+    assert np.isfinite(out["worsening"]) and np.isfinite(out["misfit_default"])
 
 
 def test_a_config_whose_identified_set_is_not_identifys_stops_the_paper(tmp_path, config):

@@ -135,13 +135,21 @@ def evaluate(
     sample: dict[str, Any],
     spec: list[Unknown],
     label: str = "sample",
+    models: tuple[str, ...] = PAPER_MODELS,
 ) -> dict[str, Any]:
-    """Every comparison value the paper's A and B runs determine, for one sample: the row ids
-    of ``compare.MEASURES`` (numbers in the paper's units, relations as 1 / 0); an unstable or
-    failed run gives ``stable`` 0 and no values. A sample that sets a value the modes depend on
-    (a section property: ``structure.bridge.modal_inputs``) runs on its own bases, extracted
-    as the modal rule does; the others on ``bases``. Its runs are logged as
-    ``{label} {model}`` (``uq 17 (point) A``)."""
+    """Every comparison value that the runs of ``models`` (the paper's A and B at its speed)
+    determine, for one sample: the row ids of ``compare.MEASURES`` (numbers in the paper's
+    units, relations as 1 / 0); an unstable or failed run gives ``stable`` 0 and no values. A
+    sample that sets a value the modes depend on (a section property:
+    ``structure.bridge.modal_inputs``) runs on its own bases, extracted as the modal rule does;
+    the others on ``bases``. Its runs are logged as ``{label} {model}`` (``uq 17 (point) A``)."""
+    results = run_models(bases, config, sample, spec, label, models)
+    return {"stable": 0} if results is None else {"stable": 1} | values(results)
+
+
+def run_models(bases, config, sample, spec, label, models) -> dict[str, Any] | None:
+    """The metrics of each model's run for one sample (``evaluate``), with the prominence the
+    relations read; None if a run is refused as unstable."""
     from ..interaction.coupling import SimulationError
     from ..interaction.runner import run_case, run_sections
     from . import metrics
@@ -151,22 +159,44 @@ def evaluate(
     res: dict[str, Any] = {"prominence": cfg["metrics"]["prominence"]}
     sections = run_sections(cfg)
     try:
-        for model in PAPER_MODELS:
+        for model in models:
             case = {"model": model, "speed_kmh": speed}
             basis = sample_basis(bases[model], config, cfg, model)
             run, meta = run_case(basis, case, sections, f"{label} {model}")
             res[model] = metrics.run_metrics(run, meta, cfg["metrics"])
     except SimulationError as e:
         log.info("sample refused: %s", e)
-        return {"stable": 0}
-    out: dict[str, Any] = {"stable": 1}
+        return None
+    return res
+
+
+def values(results: dict[str, Any]) -> dict[str, float]:
+    """The comparison values (``compare.MEASURES``) that ``results`` (``run_models``)
+    determine; a row that needs a run, the modal summary or a study they lack is left out."""
+    out: dict[str, float] = {}
     for row, measure in compare.MEASURES.items():
         try:
-            m = measure(res)
-        except KeyError:  # needs the modal summary, the local study or single-mode runs
+            m = measure(results)
+        except KeyError:
             continue
         out[row] = float(m.holds) if m.value is None else _scalar(m.value)
     return out
+
+
+def models_read(results: dict[str, Any], rows: list[str]) -> tuple[str, ...]:
+    """The fewest of the paper's models (in catalogue order) whose runs determine every row of
+    ``rows``, probed on ``results`` (``run_models`` of all of them); ValueError naming the rows
+    that no subset determines."""
+    subsets = [
+        tuple(m for k, m in enumerate(PAPER_MODELS) if mask >> k & 1)
+        for mask in range(1, 2 ** len(PAPER_MODELS))
+    ]
+    for models in sorted(subsets, key=len):
+        got = values({"prominence": results["prominence"]} | {m: results[m] for m in models})
+        if set(rows) <= set(got):
+            return models
+    missing = sorted(set(rows) - set(values(results)))
+    raise ValueError(f"identification.fit: no run of the paper's models gives {missing}")
 
 
 def sample_basis(

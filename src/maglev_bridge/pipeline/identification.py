@@ -2,10 +2,12 @@
 
 Files (``results/identification/``): ``design/{batch}.csv`` one row per design sample (its
 unknowns, ``misfit``, ``stable`` and every comparison value of the paper's A and B runs);
-``design.csv`` all of them with the ``objective`` (fit misfit + validation worsening + prior);
-``refinement.csv`` the Nelder-Mead evaluations; ``identified.yaml`` the identified set with its
-misfit, worsening, start point and sources; ``fit.csv`` the fitted rows (paper,
-default, identified, errors).
+``design.csv`` all of them with the ``objective`` (fit misfit + validation worsening + prior,
+over the rows of the runs the fit rows read: ``analysis.identification.models_read``);
+``refinement.csv`` the Nelder-Mead evaluations, which run only those models;
+``identified.yaml`` the identified set with its misfit, its worsening over every row of both
+runs, the objective's models and rows, the start point and sources; ``fit.csv`` the fitted
+rows (paper, default, identified, errors).
 """
 
 from __future__ import annotations
@@ -35,7 +37,8 @@ def _row(sample: dict[str, Any], values: dict[str, Any], misfit: float) -> dict[
 
 def objective_value(values, default, sample, spec, config, facts) -> float:
     """Data misfit of the fit rows, plus the growth of every validation row's error beyond the
-    default set's (``identification.worsening``), plus ``prior_weight`` x the prior distance."""
+    default set's (``identification.worsening``; the rows of ``default``), plus
+    ``prior_weight`` x the prior distance."""
     cfg = config["identification"]
     data = ident.misfit(values, facts, cfg["fit"])
     worse = ident.worsening(values, default, facts, cfg["fit"])
@@ -87,8 +90,15 @@ def identify_stage(
     spec = ident.unknowns(spec_cfg["unknowns"])
     facts, bases = io.reported_rows(reported), _bases(modal_npzs)
     names = [u.name for u in spec]
-    default = ident.evaluate(bases, config, {}, spec, "default set")
-    design = scored_design(design_csvs, default, spec, config, facts)
+    default_runs = ident.run_models(bases, config, {}, spec, "default set", ident.PAPER_MODELS)
+    if default_runs is None:
+        raise ValueError("the default set's runs are refused as unstable: nothing to fit from")
+    default = {"stable": 1} | ident.values(default_runs)
+    # the objective reads the fit rows and the validation rows of the runs that give them
+    models = ident.models_read(default_runs, spec_cfg["fit"])
+    scored = {"stable": 1} | ident.values({"prominence": default_runs["prominence"]}
+                          | {m: default_runs[m] for m in models})  # fmt: skip
+    design = scored_design(design_csvs, scored, spec, config, facts)
     io.save_table(out / "design.csv", design)
     best = design.loc[design["objective"].idxmin()]
     start = {n: _plain(best[n]) for n in names}
@@ -99,9 +109,10 @@ def identify_stage(
     cache: dict[str, dict[str, Any]] = {}
 
     def objective(sample: dict[str, Any]) -> float:
-        values = ident.evaluate(bases, config, sample, spec, f"refine {len(cache) + 1}")
+        label = f"refine {len(cache) + 1}"
+        values = ident.evaluate(bases, config, sample, spec, label, models)
         cache[repr(sample)] = values
-        return objective_value(values, default, sample, spec, config, facts)
+        return objective_value(values, scored, sample, spec, config, facts)
 
     _, history = ident.refine(objective, spec, start, spec_cfg["refine_evaluations"])
     rows = [_row(s, cache[repr(s)], m) for s, m in history]
@@ -117,6 +128,8 @@ def identify_stage(
         "worsening": ident.worsening(values, default, facts, spec_cfg["fit"]),
         "prior_distance": ident.prior(identified, spec, config),
         "misfit_default": ident.misfit(default, facts, spec_cfg["fit"]),
+        "objective_models": list(models),
+        "objective_rows": sorted(set(scored) & set(facts)),
         "fit": spec_cfg["fit"],
         "design_best": {n: _rounded(start[n]) for n in names}
         | {"objective": float(best["objective"]), "misfit": float(best["misfit"])},
