@@ -15,15 +15,15 @@ from __future__ import annotations
 import copy
 import logging
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pandas as pd
-from scipy.optimize import minimize
-from scipy.stats import qmc
 
 from ..catalogue import PAPER
 from . import compare
+
+if TYPE_CHECKING:  # scipy's optimiser and designs, and pandas, load where they are used: the
+    import pandas as pd  # config validation (every snakemake start) imports this module
 
 log = logging.getLogger("maglev_bridge")
 Sections = dict[str, dict[str, Any]]
@@ -118,6 +118,8 @@ def design(spec: list[Unknown], per_choice: int, seed: int) -> list[dict[str, An
     combos: list[dict[str, Any]] = [{}]
     for u in cats:
         combos = [c | {u.name: v} for c in combos for v in u.choices]
+    from scipy.stats import qmc
+
     unit = qmc.LatinHypercube(d=len(ranged), seed=seed).random(per_choice)
     return [
         combo | {u.name: u.value(x) for u, x in zip(ranged, row, strict=True)}
@@ -299,6 +301,8 @@ def refine(
         return value
 
     x0 = np.array([(start[u.name] - u.lo) / (u.hi - u.lo) for u in ranged])
+    from scipy.optimize import minimize
+
     result = minimize(
         f,
         x0,
@@ -330,6 +334,8 @@ def identifiability(
     design found points as good in two parts of its range. The design samples each part with a
     few points, so a part it calls inconsistent may hold a good point it missed: "determined" is
     the design's verdict, "not determined" is shown by the points themselves."""
+    import pandas as pd
+
     ok = points[np.isfinite(points["misfit"])]
     choices = [u for u in spec if u.categorical]
     rows = []
