@@ -616,10 +616,11 @@ for name in cfg.get("studies", {}):
 # magnet centre; the paper's *uniform load model*: spread over the magnet), nor rail-pad
 # damping, the Rayleigh damping, the magnet length or the observer bandwidth. Each is an
 # *unknown* of the configuration's `identification` section, with a plausible range and its
-# source. The DAG fits them to the paper's two model-A 80 Hz rows (a Latin-hypercube design per
-# load model, refined by bounded Nelder-Mead; a weak prior keeps the set near the configuration's
-# values where the data do not decide) and runs a Sobol' sensitivity study over the same ranges,
-# once per load model: a modelling choice is a scenario with its own answer, not a random input.
+# source. The DAG fits them to the paper's two model-A 80 Hz rows (the best point of a
+# Latin-hypercube design per load model and of the sensitivity study's Sobol' points, refined by
+# bounded Nelder-Mead; a weak prior keeps the set near the configuration's values where the data
+# do not decide) and runs that Sobol' sensitivity study over the same ranges, once per load
+# model: a modelling choice is a scenario with its own answer, not a random input.
 
 # %% tags=["remove-input"]
 ident_path = RES / "identification/identified.yaml"

@@ -246,7 +246,7 @@ identification:                 # the paper's unknowns, fitted to named reported
   seed: 2019                    # -; assumed: seed of the design
   identified:                   # the DAG runs these as variants A_id / B_id; tests check they equal results/identification/identified.yaml
     load_model: point           # -; identified: rule identify (the spread load's design maxima fall short of the fit rows: paper/differences.yaml, bridge_acc80_A, from results/identification/design.csv)
-    fastener_damping: 13210.0   # N s/m; identified: rule identify, Nelder-Mead from the best of 64 design points
+    fastener_damping: 13210.0   # N s/m; identified: rule identify, Nelder-Mead from the best point of the identification's and the UQ's designs
     zeta: 0.01647               # -; identified: rule identify
     f_anchor: 96.91             # Hz; identified: rule identify
     magnet_length: 0.7457       # m; identified: rule identify

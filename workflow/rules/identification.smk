@@ -1,5 +1,6 @@
 # Identification of the paper's unknowns (config "identification"): a Latin-hypercube design in
-# batches (each batch one process, its runs in sequence), then the fit refined by Nelder-Mead.
+# batches (each batch one process, its runs in sequence), then the fit refined by Nelder-Mead
+# from the best point of that design and the UQ's (uq.smk), which sample the same ranges.
 # The identified set lives in config "identification.identified"; the DAG runs it as the
 # variants A_id / B_id, and tests check that it equals results/identification/identified.yaml.
 
@@ -55,6 +56,9 @@ rule identify:
         reported="paper/reported.yaml",
         design=expand(res("identification/design/{batch}.csv"),
                       batch=range(IDENT.get("batches", 1))),
+        # the UQ's Sobol' points over the same ranges: one design serves the fit and the bands
+        uq=expand(res("uq/batches/{batch}.csv"), batch=range(config.get("uq", {}).get(
+            "batches", 1))),
         kernel=KERNEL,
         code=code("identification"),
     output:

@@ -38,7 +38,7 @@ files:
   results/uq/samples.csv: [sample, scenario, load_model, fastener_damping, zeta, f_anchor,
     magnet_length, observer_omega, girder_timoshenko, rail_timoshenko, stable, reported row ids,
     source]
-  results/identification/design.csv: [sample, load_model, fastener_damping, zeta, f_anchor,
+  results/identification/design.csv: [source, sample, load_model, fastener_damping, zeta, f_anchor,
     magnet_length, observer_omega, girder_timoshenko, rail_timoshenko, misfit, stable,
     reported row ids, objective]
   results/identification/identifiability.csv: [unknown, identified, part, least_misfit, points,

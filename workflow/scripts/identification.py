@@ -15,7 +15,8 @@ bases = dict(zip(PAPER, (sm.input.a, sm.input.b), strict=True))
 with job(sm):
     if sm.rule == "identify":
         out = Path(sm.output.identified).parent
-        stage.identify_stage(sm.params.config, bases, sm.input.reported, sm.input.design, out)
+        designs = {"identification": list(sm.input.design), "uq": list(sm.input.uq)}
+        stage.identify_stage(sm.params.config, bases, sm.input.reported, designs, out)
     else:
         batch = int(sm.wildcards.batch)
         stage.design_batch_stage(sm.params.config, bases, sm.input.reported, batch, sm.output.csv)

@@ -2,8 +2,9 @@
 
 Files (``results/identification/``): ``design/{batch}.csv`` one row per design sample (its
 unknowns, ``misfit``, ``stable`` and every comparison value of the paper's A and B runs);
-``design.csv`` all of them with the ``objective`` (fit misfit + validation worsening + prior,
-over the rows of the runs the fit rows read: ``analysis.identification.models_read``);
+``design.csv`` all of them and the UQ's batches (``source``: the same unknowns over the same
+ranges) with the ``objective`` (fit misfit + validation worsening + prior, over the rows of the
+runs the fit rows read: ``analysis.identification.models_read``);
 ``refinement.csv`` the Nelder-Mead evaluations, which run only those models;
 ``identified.yaml`` the identified set with its misfit, its worsening over every row of both
 runs, the objective's models and rows, the start point and sources; ``fit.csv`` the fitted
@@ -81,10 +82,12 @@ def identify_stage(
     config: dict[str, Any],
     modal_npzs: dict[str, str | Path],
     reported: str | Path,
-    design_csvs: list[str | Path],
+    designs: dict[str, list[str | Path]],
     out_dir: str | Path,
 ) -> dict[str, Any]:
-    """Best design sample, refined by bounded Nelder-Mead; writes the files of the docstring."""
+    """Best design sample, refined by bounded Nelder-Mead; writes the files of the docstring.
+    ``designs``: source -> its batch tables (the identification's Latin hypercube and the UQ's
+    Sobol' points: the same unknowns over the same ranges, one design)."""
     out = Path(out_dir)
     spec_cfg = config["identification"]
     spec = ident.unknowns(spec_cfg["unknowns"])
@@ -98,13 +101,13 @@ def identify_stage(
     models = ident.models_read(default_runs, spec_cfg["fit"])
     scored = {"stable": 1} | ident.values({"prominence": default_runs["prominence"]}
                           | {m: default_runs[m] for m in models})  # fmt: skip
-    design = scored_design(design_csvs, scored, spec, config, facts)
+    design = scored_design(designs, scored, spec, config, facts)
     io.save_table(out / "design.csv", design)
     best = design.loc[design["objective"].idxmin()]
     start = {n: _plain(best[n]) for n in names}
     log.info(
-        "best design sample %d: objective %.3g (fit misfit %.3g) at %s",
-        best["sample"], best["objective"], best["misfit"], start,
+        "best of %d design samples: %s %d, objective %.3g (fit misfit %.3g) at %s",
+        len(design), best["source"], best["sample"], best["objective"], best["misfit"], start,
     )  # fmt: skip
     cache: dict[str, dict[str, Any]] = {}
 
@@ -148,19 +151,27 @@ def identify_stage(
 
 
 def scored_design(
-    design_csvs: list[str | Path], default: dict[str, Any], spec, config, facts
+    designs: dict[str, list[str | Path]], default: dict[str, Any], spec, config, facts
 ) -> pd.DataFrame:
-    """The design batches in sample order, each stable sample with its objective."""
-    design = pd.concat([io.load_table(p) for p in design_csvs]).sort_values("sample")
-    design = design.reset_index(drop=True)
+    """The design batches of every source (``identify_stage``), by source and sample, each
+    stable sample with its fit ``misfit`` and its ``objective``."""
+    design = pd.concat(
+        [
+            pd.concat([io.load_table(p) for p in csvs]).sort_values("sample").assign(source=src)
+            for src, csvs in designs.items()
+        ],
+        ignore_index=True,
+    )
     names = [u.name for u in spec]
+    fit = config["identification"]["fit"]
+    design["misfit"] = [ident.misfit(row, facts, fit) for row in design.to_dict("records")]
     design["objective"] = [
         objective_value(row, default, {n: _plain(row[n]) for n in names}, spec, config, facts)
         if row["stable"]
         else np.inf
         for row in design.to_dict("records")
     ]
-    return design
+    return design[["source", *(c for c in design.columns if c != "source")]]
 
 
 def fit_table(
