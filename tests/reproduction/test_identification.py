@@ -269,3 +269,33 @@ def test_a_sample_that_shapes_the_modes_runs_on_its_own_basis(config, spec):
     euler = ident.apply(config, {"girder_timoshenko": 0.0}, spec)
     own = ident.sample_basis(given, config, euler, "A")
     assert own is not given and own["freq"][0] > 7.1
+
+
+def test_one_design_scores_every_source_and_its_best_may_come_from_either(tmp_path, config, spec):
+    """The identification's and the UQ's batches are one design: each stable sample gets its
+    fit misfit (the UQ's tables carry none) and objective, a refused one inf, and the best is
+    found across both sources (here the UQ's, on the paper's values at the config's own set)."""
+    from maglev_bridge.pipeline.identification import scored_design
+
+    facts = io.reported_rows(ROOT / "paper/reported.yaml")
+    fit = config["identification"]["fit"]
+    own = {u.name: ident.get_key(config, u.key) for u in spec}  # prior distance 0
+    hit = own | {"stable": 1} | {r: facts[r]["value"] for r in fit}
+    off = own | {"stable": 1} | {r: 1.5 * facts[r]["value"] for r in fit}
+    refused = own | {"stable": 0}
+    tables = {"identification": [(0, off), (1, refused)], "uq": [(0, hit)]}
+    designs = {}
+    for source, rows in tables.items():
+        path = tmp_path / f"{source}.csv"
+        frame = pd.DataFrame([{"sample": i} | r for i, r in rows])
+        io.save_table(path, frame.assign(misfit=-1.0) if source == "identification" else frame)
+        designs[source] = [path]
+    design = scored_design(designs, {"stable": 1}, spec, config, facts)
+    assert list(design.columns[:2]) == ["source", "sample"] and len(design) == 3
+    best = design.loc[design["objective"].idxmin()]
+    assert (best["source"], best["sample"], best["misfit"]) == ("uq", 0, 0.0)
+    expected = sum((np.log(1.5) / np.log1p(facts[r]["tolerance"]["rel"])) ** 2 for r in fit)
+    first = design[design["source"] == "identification"].set_index("sample")
+    assert first.loc[0, "misfit"] == pytest.approx(expected, rel=1e-12)  # recomputed, not -1
+    assert first.loc[0, "objective"] == pytest.approx(expected, rel=1e-12)
+    assert np.isinf(first.loc[1, "misfit"]) and np.isinf(first.loc[1, "objective"])
