@@ -195,6 +195,10 @@ def job_provenance(rule_name, wildcard_items):
 
 
 ENV = "../envs/maglev.yaml"  # the software of every rule, for --use-conda (the venv otherwise)
+# Snakemake priority of the long single-process jobs (the design's batches, the fit, the
+# convergence study): they start first and the short runs fill the other cores around them
+# (longest first), so no core idles behind a fit that started last.
+LONG_FIRST = 10
 KERNEL = res("logs/kernel/compiled.txt")  # written once the coupled loop is compiled
 # Inputs that order jobs but carry no data: not in a fingerprint. The kernel reruns only when its
 # code or the types of its sections change, and then so does every job after it. (Not ancient():

@@ -24,6 +24,8 @@ UNKNOWN_ORDER = list(IDENT.get("unknowns", {}))
 rule identification_design:
     message:
         "Identification design, batch {wildcards.batch}"
+    priority:
+        LONG_FIRST
     input:
         **paper_bases(),
         reported="paper/reported.yaml",
@@ -51,6 +53,8 @@ rule identification_design:
 rule identify:
     message:
         "Identification: best design point, Nelder-Mead refinement"
+    priority:
+        LONG_FIRST
     input:
         **paper_bases(),
         reported="paper/reported.yaml",
@@ -85,6 +89,8 @@ rule identify:
 
 # The time-step / mode-count convergence study behind simulation.dt, default and identified sets.
 rule convergence:
+    priority:
+        LONG_FIRST
     input:
         **paper_bases(),
         kernel=KERNEL,

@@ -11,6 +11,8 @@ UQ_CONFIG = sampled_out(IDENT_CONFIG) | {"uq": UQ}
 rule uq_batch:
     message:
         "UQ batch {wildcards.batch}"
+    priority:
+        LONG_FIRST
     input:
         **paper_bases(),
         kernel=KERNEL,
