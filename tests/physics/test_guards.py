@@ -688,3 +688,44 @@ def test_a_mesh_the_machine_cannot_extract_is_refused_naming_its_key(base, monke
     lines = [line for line in str(err.value).splitlines() if "modal extraction" in line]
     assert lines and all("'structures.twin_box_25.girder_dx' (model B" in x for x in lines)
     assert "above this machine's 1.0 GB" in lines[0]
+
+
+AUGMENTED = {"truncation": "augmented", "augmented_f_max": 400.0}
+
+
+@pytest.mark.parametrize(
+    "case, modal, expected",
+    [
+        ({}, {"truncation": "static"}, (150.0, "static", 0.0, 150.0)),
+        ({}, {"truncation": "none"}, (150.0, "none", 0.0, 150.0)),
+        ({}, AUGMENTED, (150.0, "augmented", 400.0, 400.0)),
+        ({"f_max": 80.0}, AUGMENTED, (80.0, "augmented", 400.0, 400.0)),
+        ({"f_max": 500.0}, {"truncation": "static"}, (150.0, "static", 0.0, 150.0)),  # basis ends
+        ({"local_wavelengths": [7.2]}, AUGMENTED, (150.0, "none", 0.0, 150.0)),
+    ],
+)
+def test_a_cases_cut_off_is_one_plan(case, modal, expected):
+    """What of the basis (extracted to 150 Hz) a case runs on: its f_max below the basis', the
+    model's truncation except none for a case that selects its modes, and the highest frequency
+    it integrates (the pseudo-modes' with augmentation): what the runner and the guard read."""
+    from maglev_bridge.structure.residual import case_cut_off
+
+    cut = case_cut_off(case, modal, 150.0)
+    assert (cut.f_max, cut.truncation, cut.augmented_f_max, cut.f_top) == expected
+
+
+def test_the_time_step_guard_reads_each_models_own_truncation(config):
+    """A dt that resolves the basis' 150 Hz but not the 400 Hz pseudo-modes: refused for a case
+    on a model that runs augmented (the base config's), accepted for one on a model that runs
+    without the correction (an imported basis: ``residual.model_truncation``), and for one
+    that selects its modes, which the runner runs uncorrected too."""
+    guard = config["simulation"]["dt_guard"]
+    limits = [timestep.mode_limit(f, guard).dt for f in (config["modal"]["f_max"], 400.0)]
+    trial = merge(config, {"simulation": {"dt": 0.5 * sum(limits)}})
+    cases = {"base": {"speed_kmh": 100.0}, "imported": {"speed_kmh": 100.0},
+             "selected": {"speed_kmh": 100.0, "local_wavelengths": [7.2]}}  # fmt: skip
+    modal = {"imported": {"truncation": "none"}}
+    out = timestep.case_messages(trial, cases, modal=modal)
+    assert len(out) == 1 and "400 Hz" in out[0] and "simulation.dt" in out[0]
+    assert timestep.case_messages(trial, {"imported": cases["imported"]}, modal=modal) == []
+    assert timestep.case_messages(trial, {"selected": cases["selected"]}) == []

@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from ..structure.classify import select_modes
-from ..structure.residual import run_modal
+from ..structure.residual import case_cut_off, run_modal
 from ..structure.shapes import loaded_line
 from ..structure.track import modal_track
 from ..vehicle import registry
@@ -48,15 +48,6 @@ def case_modes(basis: dict[str, np.ndarray], case: dict[str, Any]) -> np.ndarray
     global modes plus the local modes nearest ``local_wavelengths``."""
     modes = select_modes(basis, case.get("local_wavelengths"))
     return modes[basis["freq"][modes] <= case.get("f_max", np.inf)]
-
-
-def case_truncation(case: dict[str, Any], sections: dict[str, dict[str, Any]]) -> str:
-    """``modal.truncation``, except ``none`` for a case that selects its modes
-    (``local_wavelengths``, Fig. 16; a case's own ``f_max`` is a cut-off, corrected as any):
-    such a case is defined by its modal content, and the
-    static correction would bring back above the cut-off the F-rail flexibility it leaves out
-    below it (measured: the identified 7.2 m case's 55-75 Hz force peak 4.94 -> 6.69 N)."""
-    return "none" if case.get("local_wavelengths") else sections["modal"]["truncation"]
 
 
 def _profile(sections, seed, train, sim, speed, length) -> tuple[np.ndarray, np.ndarray]:
@@ -139,7 +130,7 @@ def _meta(name, case, sections, sim, train, ctrl, track, basis, history, size) -
         "module_offsets": train.module_offsets,
         "irregularity_seed": case.get("irregularity_seed"),
         "load_model": registry.load_model(sections),
-        "truncation": case_truncation(case, sections),
+        "truncation": case_cut_off(case, sections["modal"]).truncation,
         "residual_shapes": int(track.residual_table.shape[1]),
         "pseudo_modes": track.n_pseudo,
         "freq_pseudo_modes": track.omega[len(track.modes) :] / (2 * np.pi),
@@ -182,12 +173,11 @@ def run_case(
         check_authority(ctrl, sim["gap_limits"][0])
     fastener = sections["track"]["fastener_damping"] if basis["springs"].size else 0.0
     modes = case_modes(basis, case)
-    truncation = case_truncation(case, sections)
+    cut = case_cut_off(case, sections["modal"])
     track = modal_track(
         basis, modes, bridge["damping"], train.magnet_length, sim["shape_step"],
         load_model=load_model, fastener_damping=fastener,
-        truncation=truncation,
-        augmented_f_max=sections["modal"]["augmented_f_max"] if truncation == "augmented" else 0.0,
+        truncation=cut.truncation, augmented_f_max=cut.augmented_f_max,
     )  # fmt: skip
     size = _guard(name, case, sim, track.omega / (2 * np.pi), sections, train, track.length)
     stability = _stability(train, ctrl, track)

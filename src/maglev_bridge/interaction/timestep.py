@@ -24,6 +24,8 @@ import math
 from dataclasses import dataclass
 from typing import Any
 
+from ..structure.residual import case_cut_off, run_modal
+
 BYTES = 8  # float64 histories in the run
 
 
@@ -77,19 +79,23 @@ def check(dt: float, key: str, bounds: list[Limit]) -> list[str]:
 
 
 def case_messages(
-    config: dict[str, Any], cases: dict[str, dict], observers: dict[str, float] | None = None
+    config: dict[str, Any],
+    cases: dict[str, dict],
+    observers: dict[str, float] | None = None,
+    modal: dict[str, dict[str, Any]] | None = None,
 ) -> list[str]:
-    """Config-time dt check of every case (before any job runs): the highest kept mode is
-    taken as the case's or the basis's cut-off frequency, or with ``modal.truncation:
-    augmented`` the pseudo-modes' (``modal.augmented_f_max``; not for a case that selects its
-    modes, which runs without the correction); ``observers`` maps a case to its variant's
-    observer bandwidth [rad/s] (default: the base config's; None: no observer)."""
-    sim, guard, modal = config["simulation"], config["simulation"]["dt_guard"], config["modal"]
+    """Config-time dt check of every case (before any job runs): the highest frequency it
+    integrates is its cut-off's (``residual.case_cut_off``, the runner's own: the case's or the
+    basis' ``modal.f_max``, or the pseudo-modes' where it runs augmented); ``observers`` maps a
+    case to its variant's observer bandwidth [rad/s] (default: the base config's; None: no
+    observer), ``modal`` to its model's run modal section (default: the base config's,
+    ``residual.run_modal``)."""
+    sim, guard = config["simulation"], config["simulation"]["dt_guard"]
+    base = run_modal(config["modal"])
     out: list[str] = []
     for name, case in cases.items():
-        f_top = min(modal["f_max"], case.get("f_max", math.inf))
-        if modal["truncation"] == "augmented" and not case.get("local_wavelengths"):
-            f_top = max(f_top, modal["augmented_f_max"])
+        own = (modal or {}).get(name, base)
+        f_top = case_cut_off(case, own, config["modal"]["f_max"]).f_top
         stride = case.get("output_stride", sim["output_stride"])
         omega = (observers or {}).get(name, config["controller"]["observer"]["omega"])
         lowpass = config["metrics"]["lowpass"]

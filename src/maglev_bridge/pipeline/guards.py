@@ -251,8 +251,9 @@ def _geometry_messages(config: dict[str, Any], variants: dict[str, dict]) -> lis
     return list(dict.fromkeys(out))
 
 
-MODAL_BASE_MB = 400  # a modal job's memory beside its basis (measured 207-221 MB on a 0.2 m
-# mesh; the same stage peaked 76 MB higher in a second venv of the same package versions,
+MODAL_BASE_MB = 320  # a modal job's memory beside its basis (measured 183 MB on model A's
+# 0.2 m mesh once the config validation stopped importing scipy.stats and pandas, 2026-12-25;
+# the same stage peaked 76 MB higher in a second venv of the same package versions,
 # unexplained)
 MODAL_PER_BASIS = 5  # peak RSS per byte of the residual-flexibility matrices (measured 4.4-5.3:
 # the sparse solves' copies and the npz write; model B 0.01-0.05 m, model A 0.05 m meshes)
@@ -271,8 +272,9 @@ def modal_memory_mb(structure: dict[str, Any], track: dict[str, Any] | None) -> 
     (``flexibility_mb``) times the measured peak-to-matrices ratio, plus its base.
     Peak RSS measured on 2026-12-24 (one process, this stage): model B at girder_dx 0.2 /
     0.05 / 0.02 / 0.01 m 207 / 323 / 850 / 2694 MB, model A at 0.2 m 221 MB and at 0.05 m
-    with rail_dx 0.05 m 384 MB (460 MB in a fresh clone's venv); tests/physics/test_guards.py
-    measures it again."""
+    with rail_dx 0.05 m 384 MB (460 MB in a fresh clone's venv); 37 MB less each on
+    2026-12-25 (183 / 286 / 347 MB for A 0.2 m, B 0.05 m, A 0.05 m), when the validation
+    stopped importing scipy.stats and pandas; tests/physics/test_guards.py measures it again."""
     return int(MODAL_BASE_MB + MODAL_PER_BASIS * flexibility_mb(structure, track))
 
 
@@ -343,7 +345,8 @@ def _run_size_messages(
         name: s["controller"]["observer"]["omega"] if registry.is_magnet(s) else None
         for name, s in sections.items()
     }
-    out = timestep.case_messages(config, cases, observers)
+    modal = {name: s["modal"] for name, s in sections.items()}  # each model's own truncation
+    out = timestep.case_messages(config, cases, observers, modal)
     limit = config["simulation"]["memory_limit"]
     for name, case in cases.items():
         length = structure_length(config, variants, case["model"])

@@ -37,6 +37,8 @@ which the static correction alone leaves out (README "Modal truncation").
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -68,6 +70,36 @@ def run_modal(modal: dict[str, Any], entry: dict[str, Any] | None = None) -> dic
     return out | (
         {"augmented_f_max": modal["augmented_f_max"]} if truncation == "augmented" else {}
     )
+
+
+@dataclass(frozen=True)
+class CutOff:
+    """What of its model's basis a case runs on: the runner, the config-time time-step guard
+    and the convergence study read this one plan, so they cannot disagree."""
+
+    f_max: float  # highest kept mode [Hz]: the basis' cut-off, or the case's own below it
+    truncation: str  # the model's (run_modal); none for a case that selects its modes
+    augmented_f_max: float  # the pseudo-modes' cut-off [Hz]; 0 without augmentation
+
+    @property
+    def f_top(self) -> float:
+        """The highest frequency the run integrates [Hz]: the pseudo-modes' with augmentation."""
+        return max(self.f_max, self.augmented_f_max)
+
+
+def case_cut_off(
+    case: dict[str, Any], modal: dict[str, Any], basis_f_max: float = math.inf
+) -> CutOff:
+    """The cut-off of ``case`` on a basis extracted to ``basis_f_max`` [Hz], with ``modal`` the
+    run's modal section (``run_modal``): the modes up to the case's ``f_max``; the model's
+    truncation, except ``none`` for a case that selects its modes (``local_wavelengths``, Fig.
+    16; a case's own ``f_max`` is a cut-off, corrected as any): such a case is defined by its
+    modal content, and the static correction would bring back above the cut-off the F-rail
+    flexibility it leaves out below it (measured: the identified 7.2 m case's 55-75 Hz force
+    peak 4.94 -> 6.69 N)."""
+    truncation = "none" if case.get("local_wavelengths") else modal["truncation"]
+    augmented = modal["augmented_f_max"] if truncation == "augmented" else 0.0
+    return CutOff(min(basis_f_max, case.get("f_max", math.inf)), truncation, augmented)
 
 
 def line_dofs(nodes: np.ndarray) -> np.ndarray:
