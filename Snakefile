@@ -12,6 +12,7 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/provenance.smk"  # code inputs, fingerprints, the check of results
 include: "workflow/rules/targets.smk"
 include: "workflow/rules/modal.smk"
 include: "workflow/rules/simulate.smk"
@@ -21,7 +22,6 @@ include: "workflow/rules/studies.smk"
 include: "workflow/rules/identification.smk"
 include: "workflow/rules/uq.smk"
 include: "workflow/rules/paper.smk"
-include: "workflow/rules/provenance.smk"  # last: checks results against every rule
 
 
 rule all:
