@@ -18,8 +18,8 @@ a third of the step when whole ``Model`` and ``State`` tuples were handed down.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
+from ..compiled import njit
 from ..vehicle.contact import LINEAR
 from ..vehicle.control import coil_current, observer_free, observer_update
 from ..vehicle.magnet import magnet_force

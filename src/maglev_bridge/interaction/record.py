@@ -5,7 +5,8 @@ contiguous rows of time-major buffers, and ``flush`` copies whole blocks into th
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ..compiled import njit
 
 
 @njit(cache=True, inline="always")

@@ -1,8 +1,8 @@
 """Provenance of every result: what a job read, what code it ran, and what its inputs were.
 
-* ``closure``: the package modules a script imports, directly or through other modules of
-  ``maglev_bridge`` (parsed, not imported; package ``__init__`` files included, imports under
-  ``if TYPE_CHECKING:`` left out). A rule's ``code=`` input is its adapter's closure.
+* ``closure`` (``maglev_bridge.source``): the package modules a script imports, directly or
+  through other modules of ``maglev_bridge``. A rule's ``code=`` input is its adapter's closure,
+  and a module's fingerprint its ``code_digest``.
 * ``canonical`` and ``digest``: config values in one canonical form (keys sorted at every
   level, tuples as lists, floats as Python writes them) and their SHA-256, so a value set to
   what it was, or a merge that reorders keys, changes nothing.
@@ -22,129 +22,34 @@
 
 from __future__ import annotations
 
-import ast
-import functools
 import hashlib
 import json
 import os
-import tokenize
 from collections.abc import Iterable, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from ..source import (  # noqa: F401 (re-exported: the rule files and tests read them here)
+    PACKAGE,
+    canonical,
+    closure,
+    code_digest,
+    digest,
+    imported_modules,
+)
+
 MANIFEST_FORMAT = 1
 OWN_PARAMS = ("fingerprint", "provenance", "caption")  # what ``job_params`` adds (and a figure's
 # report caption, ``figure_params``): not the rule's own params
 MANIFESTS = "provenance"  # inside a results folder (pipeline.folders)
-PACKAGE = "maglev_bridge"
 
 
 class ProvenanceError(OSError):
     """A result is not the one its reader's fingerprint expects."""
 
 
-# ---------------------------------------------------------------- import closure
-
-
-def _module_path(module: str, src: Path) -> Path | None:
-    """File of a dotted module name under ``src`` (a module file or a package's __init__)."""
-    base = src.joinpath(*module.split("."))
-    for path in (base.with_suffix(".py"), base / "__init__.py"):
-        if path.is_file():
-            return path
-    return None
-
-
-def _package_of(path: Path, src: Path) -> list[str]:
-    """Dotted package parts that ``path`` lives in (``pipeline/io.py`` -> [pkg, "pipeline"])."""
-    parts = list(path.relative_to(src).with_suffix("").parts)
-    return parts[:-1]
-
-
-def _is_type_checking(node: ast.If) -> bool:
-    test = node.test
-    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING") or (
-        isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING"
-    )
-
-
-def _imports(tree: ast.AST) -> Iterable[ast.Import | ast.ImportFrom]:
-    """Import statements of a module, also inside functions, but not under TYPE_CHECKING."""
-    stack = [tree]
-    while stack:
-        node = stack.pop()
-        for child in ast.iter_child_nodes(node):
-            if isinstance(child, ast.If) and _is_type_checking(child):
-                stack.extend(child.orelse)
-                continue
-            if isinstance(child, ast.Import | ast.ImportFrom):
-                yield child
-            stack.append(child)
-
-
-def imported_modules(path: Path, src: Path) -> set[str]:
-    """Dotted names of the ``maglev_bridge`` modules that the file ``path`` imports (parsed
-    once per version of the file: every rule's closure reads the same modules)."""
-    stat = path.stat()
-    return set(_imported_modules(path, src, stat.st_mtime_ns, stat.st_size))
-
-
-@functools.lru_cache(maxsize=4096)
-def _imported_modules(path: Path, src: Path, mtime_ns: int, size: int) -> frozenset[str]:
-    tree = ast.parse(path.read_text(), str(path))
-    inside = path.is_relative_to(src)
-    package = _package_of(path, src) if inside else []
-    found: set[str] = set()
-    for node in _imports(tree):
-        if isinstance(node, ast.Import):
-            names = [a.name for a in node.names]
-        else:
-            if node.level:
-                if not inside:
-                    continue
-                base = package[: len(package) - node.level + 1]
-                stem = ".".join([*base, *([node.module] if node.module else [])])
-            else:
-                stem = node.module or ""
-            names = [stem] + [f"{stem}.{a.name}" for a in node.names]  # `from p import module`
-        for name in names:
-            if name.split(".")[0] == PACKAGE and _module_path(name, src):
-                found.add(name)
-    return frozenset(found)
-
-
-def closure(script: Path | str, src: Path | str) -> list[Path]:
-    """Every ``maglev_bridge`` source file that running ``script`` may execute: its imports
-    inside the package, theirs, and the ``__init__`` of each package on the way; sorted."""
-    src = Path(src)
-    seen: set[Path] = set()
-    todo = [Path(script)]
-    while todo:
-        path = todo.pop()
-        for module in imported_modules(path, src):
-            parts = module.split(".")
-            for k in range(1, len(parts) + 1):  # the packages on the way are executed too
-                file = _module_path(".".join(parts[:k]), src)
-                if file is not None and file not in seen:
-                    seen.add(file)
-                    todo.append(file)
-    return sorted(seen)
-
-
 # ---------------------------------------------------------------- canonical values, digests
-
-
-def canonical(value: Any) -> Any:
-    """``value`` with dict keys sorted at every level, tuples as lists, numpy scalars and
-    arrays as Python values."""
-    if isinstance(value, Mapping):
-        return {str(k): canonical(value[k]) for k in sorted(value, key=str)}
-    if isinstance(value, list | tuple):
-        return [canonical(v) for v in value]
-    if hasattr(value, "tolist"):  # numpy scalar or array
-        return canonical(value.tolist())
-    return value
 
 
 def type_signature(value: Any) -> Any:
@@ -157,26 +62,10 @@ def type_signature(value: Any) -> Any:
     return type(value).__name__
 
 
-def digest(value: Any) -> str:
-    """SHA-256 (hex) of the canonical JSON of ``value``."""
-    text = json.dumps(canonical(value), sort_keys=True, separators=(",", ":"), allow_nan=True)
-    return hashlib.sha256(text.encode()).hexdigest()
-
-
 def file_digest(path: Path | str) -> str:
     """SHA-256 (hex) of a file's bytes."""
     with open(path, "rb") as f:
         return hashlib.file_digest(f, "sha256").hexdigest()
-
-
-def code_digest(path: Path | str) -> str:
-    """SHA-256 (hex) of a Python module's tokens without its comments and blank lines: what
-    executes. A comment or a re-wrapped line reruns nothing; a docstring is a value and counts.
-    (Not for the paper's source: its comments are the text of its cells.)"""
-    skip = {tokenize.COMMENT, tokenize.NL}
-    with open(path, "rb") as f:
-        tokens = [(t.type, t.string) for t in tokenize.tokenize(f.readline) if t.type not in skip]
-    return digest(tokens)
 
 
 def fingerprint(rule: str, params: Mapping[str, Any], inputs: Mapping[str, str]) -> str:

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from ..compiled import njit
 from . import residual as res
 from .shapes import line_shape, loaded_line, magnet_shape, nodal_line, shape_table
 

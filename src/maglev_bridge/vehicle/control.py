@@ -19,8 +19,8 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-from numba import njit
 
+from ..compiled import njit
 from ..errors import ParameterError
 from .contact import MAGNET
 from .magnet import force_constant, linear_coefficients, rated_current

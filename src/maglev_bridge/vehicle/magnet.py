@@ -9,7 +9,8 @@ df = (2 F0 / i0) di - (2 F0 / c0) dc.
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
+
+from ..compiled import njit
 
 MU0 = 4e-7 * np.pi  # H/m
 
