@@ -4,9 +4,10 @@ numba checks a cached function against its own file only, so an edit of a compil
 it calls from another module (``vehicle.magnet.magnet_force`` inside ``interaction.kernel
 .advance``) left the caller's old machine code in use; and its cache sat in each checkout's
 ``__pycache__``. Here a function's cache stamp is the digest of the bytes of its module and
-of every package module that module imports (``source.closure``), and its cache is one directory per module and stamp under ``MAGLEV_NUMBA_CACHE``
-(default ``$XDG_CACHE_HOME/maglev-bridge/numba``, else ``~/.cache/...``): a clone with the
-same code, at any path, loads what another compiled, and changed code never loads old code.
+of every package module that module imports (``source.closure``), and its cache is one
+directory per module and stamp under ``MAGLEV_NUMBA_CACHE`` (default
+``$XDG_CACHE_HOME/maglev-bridge/numba``, else ``~/.cache/...``): a clone with the same code, at
+any path, loads what another compiled, and changed code never loads old code.
 
 ``njit`` is numba's, imported from here by every module that compiles, so that the locator
 is installed before its first ``@njit(cache=True)``.
