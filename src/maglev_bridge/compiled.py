@@ -15,7 +15,6 @@ is installed before its first ``@njit(cache=True)``.
 
 from __future__ import annotations
 
-import functools
 import hashlib
 import os
 from pathlib import Path
@@ -49,12 +48,6 @@ def package_src(py_file: str | Path) -> Path | None:
     return None
 
 
-@functools.lru_cache(maxsize=256)
-def _stamp(py_file: Path, src: Path, mtime_ns: int) -> str:
-    files = sorted({py_file, *closure(py_file, src)})
-    return digest({str(f.relative_to(src)): _bytes_digest(f) for f in files})
-
-
 def _bytes_digest(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
@@ -66,7 +59,8 @@ def stamp(py_file: str | Path) -> str:
     src = package_src(path)
     if src is None:
         raise ValueError(f"{py_file} is not a module of {PACKAGE}")
-    return _stamp(path, src, path.stat().st_mtime_ns)
+    files = sorted({path, *closure(path, src)})  # each file parsed once per version of it
+    return digest({str(f.relative_to(src)): _bytes_digest(f) for f in files})
 
 
 def cache_dir(py_file: str | Path) -> Path:

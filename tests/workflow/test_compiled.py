@@ -67,11 +67,9 @@ def test_the_stamp_covers_the_modules_a_module_imports_and_nothing_else(tmp_path
     assert compiled.cache_dir(a / kernel).name == compiled.cache_dir(b / kernel).name
     with open(b / "maglev_bridge/report/plotting.py", "a") as f:
         f.write("PLOTTING_CHANGED = True\n")
-    compiled._stamp.cache_clear()
     assert compiled.stamp(a / kernel) == compiled.stamp(b / kernel)
     with open(b / "maglev_bridge/vehicle/magnet.py", "a") as f:
         f.write("MAGNET_CHANGED = True\n")
-    compiled._stamp.cache_clear()
     assert compiled.stamp(a / kernel) != compiled.stamp(b / kernel)
 
 
